@@ -1,0 +1,39 @@
+# Thin front end over CMake presets. The first two commands a new user runs:
+#   make sim    closed-loop digital twin of the robot on the paper's track (main job)
+#   make test   every test: core on host + AVR build, firmware logic, simulated firmware
+# Both install missing Debian packages first (toolchain/install-deps.sh).
+
+JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
+PORT  ?= /dev/ttyUSB0
+BAUD  ?= 115200
+HEX   ?= build/avr/bin/linemaster.hex
+LMSIM := build/host/bin/lmsim
+SIM_ARGS ?= --track paper --out out/
+
+.PHONY: all deps avr host test sim flash clean
+
+all: avr host
+
+deps:
+	@toolchain/install-deps.sh
+
+avr: deps
+	@cmake --preset avr >/dev/null
+	@cmake --build build/avr -j $(JOBS)
+
+host: deps
+	@cmake --preset host >/dev/null
+	@cmake --build build/host -j $(JOBS)
+
+test: avr host
+	ctest --test-dir build/host --output-on-failure -j $(JOBS)
+
+sim: avr host
+	$(LMSIM) run $(SIM_ARGS)
+
+# Flash a real Nano (Optiboot, 115200) or an old-bootloader clone with BAUD=57600.
+flash: avr
+	avrdude -p m328p -c arduino -P $(PORT) -b $(BAUD) -D -U flash:w:$(HEX):i
+
+clean:
+	rm -rf build out

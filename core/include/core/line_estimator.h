@@ -1,0 +1,63 @@
+// Line position from the two TCRT5000 readings.
+//
+// Sign convention (both modes): error e > 0 means the line is LEFT of the
+// robot's centre, e < 0 right of it; |e| <= 0.5, carried as permille
+// (-500..500). This is the paper's e = (S_L - S_R) / 2. To turn toward the line
+// the mixer must then slow the LEFT wheel for e > 0 (v_L = base - u); the paper
+// prints v_L = base + u, which turns away (Config::steer_toward = 0).
+//
+// Binary (paper): S = 1 when V > V_th; e = (S_L - S_R)/2 x 1000; the line is
+//   "seen" when either sensor reads black.
+// Weighted (tuned): each sensor is mapped to 0..1000 between its white and
+//   black means, e = (c_L - c_R)/2. With 3 cm spacing and a 2 cm line both
+//   sensors read white when centred, so a both-white reading is classified
+//   by what came before it: after a sensor saw only the line's inner edge the
+//   line is between the sensors (seen, e = 0); after a sensor was mostly over
+//   the line (c >= 750) it may have slipped outside, so the line is lost and e
+//   holds full scale toward that side. Before the line is first seen, both
+//   white means lost.
+//
+//   lm::LineEstimator est;
+//   est.configure(lm::LineMode::Weighted, calibration);
+//   lm::LineReading r = est.update(left_adc, right_adc);
+//   if (!r.seen) ++lost;
+#pragma once
+#include <stdint.h>
+
+#include "core/calibration.h"
+#include "core/config.h"
+
+namespace lm {
+
+struct LineReading {
+  int16_t error_permille;   // -500..500, > 0 = line to the left
+  bool seen;                // line under a sensor, or tracked between them
+  uint16_t left_permille;   // calibrated blackness 0..1000 (binary mode: 0 or 1000)
+  uint16_t right_permille;
+};
+
+class LineEstimator {
+ public:
+  static constexpr uint16_t kSeenPermille = 250;  // a sensor this black sees the line
+  static constexpr uint16_t kOverPermille = 750;  // a sensor this black was over the line
+
+  // Keeps a reference to cal, which must outlive the estimator.
+  void configure(LineMode mode, const Calibration& cal);
+  void reset();  // forget the line's whereabouts (start, after SEARCH)
+  LineReading update(uint16_t left_adc, uint16_t right_adc);
+
+ private:
+  LineReading update_binary(uint16_t left_adc, uint16_t right_adc) const;
+  LineReading update_weighted(uint16_t left_adc, uint16_t right_adc);
+
+  LineMode mode_ = LineMode::Binary;
+  const Calibration* cal_ = nullptr;
+  bool tracked_ = false;    // the line was seen since the last reset/loss
+  int8_t last_side_ = 0;    // +1 left, -1 right, 0 centre
+  uint16_t peak_ = 0;       // highest blackness on last_side_ since both-white
+};
+
+// Calibrated blackness of one reading: 0 at the white mean, 1000 at the black mean.
+uint16_t blackness_permille(uint16_t adc, const SensorCal& cal);
+
+}  // namespace lm

@@ -1,0 +1,103 @@
+#include "core/calibration.h"
+
+#include "core/fixed_point.h"
+
+namespace lm {
+
+Calibration default_calibration() {
+  Calibration c;
+  c.left = SensorCal{150, 800, 475};
+  c.right = SensorCal{150, 800, 475};
+  return c;
+}
+
+const char* cal_status_name(CalStatus s) {
+  switch (s) {
+    case CalStatus::Ok: return "ok";
+    case CalStatus::TooFewSamples: return "too-few-samples";
+    case CalStatus::Noisy: return "noisy";
+    case CalStatus::LowContrast: return "low-contrast";
+    case CalStatus::Inverted: return "inverted";
+  }
+  return "?";
+}
+
+bool SurfaceAccumulator::add(uint16_t sample) {
+  if (n_ >= kMaxSamples) return false;
+  if (n_ == 0) first_ = sample;
+  const int32_t d = static_cast<int32_t>(sample) - first_;
+  sum_d_ += d;
+  sum_d2_ += static_cast<uint32_t>(d * d);
+  ++n_;
+  return true;
+}
+
+uint16_t SurfaceAccumulator::mean() const {
+  if (n_ == 0) return 0;
+  return static_cast<uint16_t>(first_ + div_round(sum_d_, n_));
+}
+
+// n^2 * variance = n * sum(d^2) - sum(d)^2, exact in 32 bits for n <= 64.
+static uint32_t n2_variance(uint8_t n, int32_t sum_d, uint32_t sum_d2) {
+  const uint32_t abs_sum = static_cast<uint32_t>(sum_d < 0 ? -sum_d : sum_d);
+  return n * sum_d2 - abs_sum * abs_sum;
+}
+
+uint32_t SurfaceAccumulator::variance_x100() const {
+  if (n_ == 0) return 0;
+  const uint32_t n2 = static_cast<uint32_t>(n_) * n_;
+  const uint32_t n2v = n2_variance(n_, sum_d_, sum_d2_);
+  // variance <= 1023^2 / 4, so split the scaling to stay within 32 bits.
+  return (n2v / n2) * 100 + (n2v % n2) * 100 / n2;
+}
+
+uint16_t SurfaceAccumulator::sigma_x10() const { return isqrt32(variance_x100()); }
+
+bool SurfaceAccumulator::sigma_at_least(uint8_t lsb) const {
+  if (n_ == 0) return false;
+  const uint32_t n2 = static_cast<uint32_t>(n_) * n_;
+  return n2_variance(n_, sum_d_, sum_d2_) >= static_cast<uint32_t>(lsb) * lsb * n2;
+}
+
+void Calibrator::reset() {
+  for (uint8_t i = 0; i < 2; ++i) {
+    white_[i].reset();
+    black_[i].reset();
+  }
+}
+
+void Calibrator::add_white(uint16_t left, uint16_t right) {
+  white_[0].add(left);
+  white_[1].add(right);
+}
+
+void Calibrator::add_black(uint16_t left, uint16_t right) {
+  black_[0].add(left);
+  black_[1].add(right);
+}
+
+CalCheck Calibrator::verify(const CalLimits& limits, Calibration* out) const {
+  for (uint8_t s = 0; s < 2; ++s) {
+    if (white_[s].count() < limits.samples) return {CalStatus::TooFewSamples, s, Surface::White};
+    if (black_[s].count() < limits.samples) return {CalStatus::TooFewSamples, s, Surface::Black};
+  }
+  for (uint8_t s = 0; s < 2; ++s) {
+    if (white_[s].sigma_at_least(limits.max_sigma_lsb)) return {CalStatus::Noisy, s, Surface::White};
+    if (black_[s].sigma_at_least(limits.max_sigma_lsb)) return {CalStatus::Noisy, s, Surface::Black};
+  }
+  for (uint8_t s = 0; s < 2; ++s) {
+    const int32_t contrast = static_cast<int32_t>(black_[s].mean()) - white_[s].mean();
+    const int32_t magnitude = contrast < 0 ? -contrast : contrast;
+    if (magnitude < limits.min_contrast_lsb) return {CalStatus::LowContrast, s, Surface::Black};
+    if (contrast < 0) return {CalStatus::Inverted, s, Surface::Black};
+  }
+  SensorCal* cals[2] = {&out->left, &out->right};
+  for (uint8_t s = 0; s < 2; ++s) {
+    cals[s]->white = white_[s].mean();
+    cals[s]->black = black_[s].mean();
+    cals[s]->threshold = static_cast<uint16_t>((cals[s]->white + cals[s]->black) / 2);
+  }
+  return {CalStatus::Ok, 0, Surface::White};
+}
+
+}  // namespace lm

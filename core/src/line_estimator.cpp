@@ -1,0 +1,73 @@
+#include "core/line_estimator.h"
+
+#include "core/fixed_point.h"
+
+namespace lm {
+
+uint16_t blackness_permille(uint16_t adc, const SensorCal& cal) {
+  const int32_t span = static_cast<int32_t>(cal.black) - cal.white;
+  if (span <= 0) return adc > cal.threshold ? 1000 : 0;  // unusable levels: fall back to binary
+  const int32_t c = (static_cast<int32_t>(adc) - cal.white) * 1000 / span;
+  return static_cast<uint16_t>(clamp32(c, 0, 1000));
+}
+
+void LineEstimator::configure(LineMode mode, const Calibration& cal) {
+  mode_ = mode;
+  cal_ = &cal;
+}
+
+void LineEstimator::reset() {
+  tracked_ = false;
+  last_side_ = 0;
+  peak_ = 0;
+}
+
+LineReading LineEstimator::update(uint16_t left_adc, uint16_t right_adc) {
+  return mode_ == LineMode::Binary ? update_binary(left_adc, right_adc)
+                                   : update_weighted(left_adc, right_adc);
+}
+
+LineReading LineEstimator::update_binary(uint16_t left_adc, uint16_t right_adc) const {
+  const bool s_l = left_adc > cal_->left.threshold;
+  const bool s_r = right_adc > cal_->right.threshold;
+  LineReading r;
+  r.left_permille = s_l ? 1000 : 0;
+  r.right_permille = s_r ? 1000 : 0;
+  r.error_permille = static_cast<int16_t>((static_cast<int16_t>(s_l) - static_cast<int16_t>(s_r)) * 500);
+  r.seen = s_l || s_r;
+  return r;
+}
+
+LineReading LineEstimator::update_weighted(uint16_t left_adc, uint16_t right_adc) {
+  LineReading r;
+  r.left_permille = blackness_permille(left_adc, cal_->left);
+  r.right_permille = blackness_permille(right_adc, cal_->right);
+
+  if (r.left_permille >= kSeenPermille || r.right_permille >= kSeenPermille) {
+    r.error_permille = static_cast<int16_t>((static_cast<int16_t>(r.left_permille) -
+                                             static_cast<int16_t>(r.right_permille)) / 2);
+    r.seen = true;
+    const int8_t side = r.error_permille > 0 ? 1 : (r.error_permille < 0 ? -1 : 0);
+    const uint16_t level = side > 0 ? r.left_permille : (side < 0 ? r.right_permille : 0);
+    if (!tracked_ || side != last_side_) peak_ = 0;
+    if (level > peak_) peak_ = level;
+    last_side_ = side;
+    tracked_ = true;
+    return r;
+  }
+
+  // Both sensors white.
+  if (tracked_ && peak_ < kOverPermille) {
+    r.error_permille = 0;  // the line went back between the sensors
+    r.seen = true;
+    last_side_ = 0;
+    peak_ = 0;
+    return r;
+  }
+  tracked_ = false;  // lost: keep turning toward the side it left by
+  r.error_permille = static_cast<int16_t>(last_side_ * 500);
+  r.seen = false;
+  return r;
+}
+
+}  // namespace lm

@@ -1,0 +1,16 @@
+#include "core/motor_command.h"
+
+#include "core/fixed_point.h"
+
+namespace lm {
+
+MotorCommand mix(uint8_t base_pwm, int16_t u, bool steer_toward) {
+  const int32_t su = steer_toward ? -static_cast<int32_t>(u) : static_cast<int32_t>(u);
+  MotorCommand c;
+  c.left_pwm = static_cast<int16_t>(clamp32(base_pwm + su, 0, 255));
+  c.right_pwm = static_cast<int16_t>(clamp32(base_pwm - su, 0, 255));
+  c.brake = false;
+  return c;
+}
+
+}  // namespace lm

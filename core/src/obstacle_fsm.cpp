@@ -1,0 +1,184 @@
+#include "core/obstacle_fsm.h"
+
+#include "core/fixed_point.h"
+
+namespace lm {
+
+const char* state_name(State s) {
+  switch (s) {
+    case State::Follow: return "FOLLOW";
+    case State::Detect: return "DETECT";
+    case State::Avoid: return "AVOID";
+    case State::Recover: return "RECOVER";
+    case State::Search: return "SEARCH";
+  }
+  return "?";
+}
+
+const char* avoid_phase_name(AvoidPhase p) {
+  switch (p) {
+    case AvoidPhase::Stop: return "stop";
+    case AvoidPhase::Reverse: return "reverse";
+    case AvoidPhase::Turn: return "turn";
+    case AvoidPhase::Forward: return "forward";
+    case AvoidPhase::Return: return "return";
+    case AvoidPhase::Pass: return "pass";
+    case AvoidPhase::Done: return "done";
+  }
+  return "?";
+}
+
+uint16_t ms_to_ticks(uint16_t ms, uint16_t tick_ms) {
+  if (tick_ms == 0) tick_ms = 1;
+  return static_cast<uint16_t>((static_cast<uint32_t>(ms) + tick_ms / 2) / tick_ms);
+}
+
+void ObstacleFsm::configure(const Config& cfg) { cfg_ = &cfg; }
+
+void ObstacleFsm::start(State s) {
+  lost_ = 0;
+  enter(s);
+}
+
+bool ObstacleFsm::turn_left(TurnDir d) const {
+  if (d == TurnDir::Left) return true;
+  if (d == TurnDir::Right) return false;
+  return last_side_ >= 0;  // LastSeen: toward where the line was, left if never seen
+}
+
+void ObstacleFsm::enter(State s) {
+  state_ = s;
+  ticks_ = 0;
+  entered_ = true;
+  switch (s) {
+    case State::Follow: lost_ = 0; break;
+    case State::Detect: break;
+    case State::Avoid: begin_phase(AvoidPhase::Stop); break;
+    case State::Recover: spin_left_ = turn_left(cfg_->recover_turn); break;
+    case State::Search: spin_left_ = turn_left(cfg_->search_turn); break;
+  }
+}
+
+uint16_t ObstacleFsm::phase_ticks(AvoidPhase p) const {
+  uint16_t ms = 0;
+  switch (p) {
+    case AvoidPhase::Stop: ms = cfg_->avoid_stop_ms; break;
+    case AvoidPhase::Reverse: ms = cfg_->avoid_reverse_ms; break;
+    case AvoidPhase::Turn: ms = cfg_->avoid_turn_ms; break;
+    case AvoidPhase::Forward: ms = cfg_->avoid_forward_ms; break;
+    case AvoidPhase::Return: ms = cfg_->avoid_return_ms; break;
+    case AvoidPhase::Pass: ms = cfg_->avoid_pass_ms; break;
+    case AvoidPhase::Done: return 0;
+  }
+  return ms_to_ticks(ms, cfg_->tick_ms);
+}
+
+// First phase at or after `from` that lasts at least one tick.
+void ObstacleFsm::begin_phase(AvoidPhase from) {
+  uint8_t p = static_cast<uint8_t>(from);
+  while (p < static_cast<uint8_t>(AvoidPhase::Done) && phase_ticks(static_cast<AvoidPhase>(p)) == 0) ++p;
+  phase_ = static_cast<AvoidPhase>(p);
+  phase_left_ = phase_ticks(phase_);
+}
+
+bool ObstacleFsm::count_lost(bool seen) {
+  if (seen) {
+    lost_ = 0;
+    return false;
+  }
+  if (lost_ < 255) ++lost_;
+  return lost_ > cfg_->lost_samples;
+}
+
+FsmOutput ObstacleFsm::step(const FsmInputs& in) {
+  if (in.line_seen && in.line_error_permille != 0) last_side_ = in.line_error_permille > 0 ? 1 : -1;
+  entered_ = false;
+  bool gave_up = false;
+  const uint8_t streak = in.obstacle_streak;
+  const uint16_t detect = cfg_->detect_samples;
+  const uint16_t confirm = static_cast<uint16_t>(detect + cfg_->confirm_samples);
+
+  switch (state_) {
+    case State::Follow:
+      if (streak >= detect) enter(State::Detect);
+      else if (count_lost(in.line_seen)) enter(State::Search);
+      break;
+    case State::Detect:
+      if (streak >= confirm) enter(State::Avoid);
+      else if (streak == 0) enter(State::Follow);
+      else if (count_lost(in.line_seen)) enter(State::Search);
+      break;
+    case State::Avoid:
+      if (phase_left_ == 0) {
+        if (phase_ != AvoidPhase::Done) begin_phase(static_cast<AvoidPhase>(static_cast<uint8_t>(phase_) + 1));
+        if (phase_ == AvoidPhase::Done) enter(streak > 0 ? State::Avoid : State::Recover);
+      }
+      break;
+    case State::Recover:
+      if (in.line_seen) enter(State::Follow);
+      else if (ticks_ >= ms_to_ticks(cfg_->recover_ms, cfg_->tick_ms)) enter(State::Search);
+      break;
+    case State::Search:
+      if (in.line_seen) enter(State::Follow);
+      else if (cfg_->search_timeout_ms != 0 &&
+               ticks_ >= ms_to_ticks(cfg_->search_timeout_ms, cfg_->tick_ms)) gave_up = true;
+      break;
+  }
+
+  FsmOutput out;
+  out.state = state_;
+  out.entered = entered_;
+  out.gave_up = gave_up;
+  out.follow = state_ == State::Follow || state_ == State::Detect;
+  out.command = kCoast;
+  if (state_ == State::Avoid) {
+    out.command = avoid_command();
+    if (phase_left_ > 0) --phase_left_;
+  } else if (state_ == State::Recover) {
+    out.command = recover_command();
+  } else if (state_ == State::Search && !gave_up) {
+    out.command = spin(spin_left_, cfg_->search_pwm);
+  }
+  if (ticks_ < 0xFFFF) ++ticks_;
+  return out;
+}
+
+MotorCommand ObstacleFsm::spin(bool left, uint8_t pwm) const {
+  const int16_t p = pwm;
+  return left ? MotorCommand{static_cast<int16_t>(-p), p, false}
+              : MotorCommand{p, static_cast<int16_t>(-p), false};
+}
+
+MotorCommand ObstacleFsm::avoid_command() const {
+  const int16_t fwd = cfg_->avoid_pwm;
+  switch (phase_) {
+    case AvoidPhase::Stop: return kBrake;
+    case AvoidPhase::Reverse: return MotorCommand{static_cast<int16_t>(-fwd), static_cast<int16_t>(-fwd), false};
+    case AvoidPhase::Turn: return spin(true, cfg_->avoid_turn_pwm);
+    case AvoidPhase::Forward:
+    case AvoidPhase::Pass: return MotorCommand{fwd, fwd, false};
+    case AvoidPhase::Return: return spin(false, cfg_->avoid_turn_pwm);
+    case AvoidPhase::Done: break;
+  }
+  return kBrake;
+}
+
+// Outer wheel at recover_pwm, inner wheel at outer * (R - h) / (R + h), with the
+// radius R growing linearly from the start radius to recover_radius_mm.
+MotorCommand ObstacleFsm::recover_command() const {
+  const int32_t n = ms_to_ticks(cfg_->recover_ms, cfg_->tick_ms);
+  const int32_t r0 = cfg_->recover_start_radius_mm;
+  const int32_t r1 = cfg_->recover_radius_mm;
+  const int32_t t = ticks_ < n - 1 ? ticks_ : (n > 0 ? n - 1 : 0);
+  // The last tick of the spiral (t = n - 1) is at the final radius.
+  const int32_t permille = n > 1 ? t * 1000 / (n - 1) : 1000;  // <= 6.6e7 before the division
+  const int32_t radius = r0 + (r1 - r0) * permille / 1000;
+  const int32_t h = cfg_->wheel_track_mm / 2;
+  const int32_t outer = cfg_->recover_pwm;
+  const int32_t inner = radius + h > 0 ? outer * (radius - h) / (radius + h) : -outer;
+  const int16_t o = static_cast<int16_t>(outer);
+  const int16_t i = static_cast<int16_t>(clamp32(inner, -255, 255));
+  return spin_left_ ? MotorCommand{i, o, false} : MotorCommand{o, i, false};
+}
+
+}  // namespace lm

@@ -1,0 +1,25 @@
+# firmware: the application logic (portable, host-tested) and, on the AVR, the
+# executable that wires it to the hal.
+set(LM_APP_SOURCES app.cpp line_reader.cpp names.cpp params.cpp record.cpp telemetry.cpp text.cpp)
+
+# hal/progmem.h is the only hal header the portable firmware code uses.
+add_library(lm_progmem INTERFACE)
+target_include_directories(lm_progmem INTERFACE ${PROJECT_SOURCE_DIR}/hal/include)
+
+if(LM_AVR)
+  add_library(lm_app STATIC ${LM_APP_SOURCES})
+  target_include_directories(lm_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(lm_app PUBLIC lm_core lm_progmem lm_avr_mcu PRIVATE lm_warnings)
+
+  add_executable(linemaster main.cpp board_avr.cpp)
+  target_link_libraries(linemaster PRIVATE lm_app lm_hal lm_avr_mcu lm_warnings)
+  lm_avr_firmware(linemaster FLASH_BUDGET 24576 RAM_BUDGET 1024)
+else()
+  add_library(lm_app_sanitized STATIC ${LM_APP_SOURCES})
+  target_include_directories(lm_app_sanitized PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(lm_app_sanitized PUBLIC lm_core_sanitized lm_progmem PRIVATE lm_warnings)
+  # The simulator reads the record and telemetry formats with an optimised copy.
+  add_library(lm_app STATIC ${LM_APP_SOURCES})
+  target_include_directories(lm_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(lm_app PUBLIC lm_core lm_progmem PRIVATE lm_warnings)
+endif()

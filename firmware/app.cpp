@@ -1,0 +1,475 @@
+#include "app.h"
+
+#include <stddef.h>
+
+#include "board.h"
+#include "hal/progmem.h"
+#include "names.h"
+#include "params.h"
+#include "telemetry.h"
+
+namespace lm {
+namespace {
+
+App* g_saving = nullptr;  // the App whose record the EEPROM writer is pulling
+
+LM_FLASH_STRING(kHelp, "help status params get set cal save load defaults go stop stream reset test");
+LM_FLASH_STRING(kUsageCal, "usage: cal [white|black|reset]");
+LM_FLASH_STRING(kUsageStream, "usage: stream on|off");
+LM_FLASH_STRING(kUsageDefaults, "usage: defaults [tuned|paper]");
+LM_FLASH_STRING(kBusySaving, "busy: saving");
+LM_FLASH_STRING(kBusyCal, "busy: calibrating");
+LM_FLASH_STRING(kUnknownParam, "unknown param '");
+LM_FLASH_STRING(kTryParams, "' (try params)");
+
+// Commands and words, matched by name.
+LM_FLASH_STRING(cHelp, "help");
+LM_FLASH_STRING(cStatus, "status");
+LM_FLASH_STRING(cParams, "params");
+LM_FLASH_STRING(cGet, "get");
+LM_FLASH_STRING(cSet, "set");
+LM_FLASH_STRING(cCal, "cal");
+LM_FLASH_STRING(cSave, "save");
+LM_FLASH_STRING(cLoad, "load");
+LM_FLASH_STRING(cDefaults, "defaults");
+LM_FLASH_STRING(cGo, "go");
+LM_FLASH_STRING(cStop, "stop");
+LM_FLASH_STRING(cStream, "stream");
+LM_FLASH_STRING(cReset, "reset");
+LM_FLASH_STRING(cTest, "test");
+LM_FLASH_STRING(wOn, "on");
+LM_FLASH_STRING(wOff, "off");
+LM_FLASH_STRING(wWhite, "white");
+LM_FLASH_STRING(wBlack, "black");
+LM_FLASH_STRING(wHang, "hang");
+LM_FLASH_STRING(wTuned, "tuned");
+LM_FLASH_STRING(wPaper, "paper");
+
+// Splits the line in place into space-separated words; returns their count
+// (4 means "more than 3").
+uint8_t split(char* line, char* words[3]) {
+  uint8_t n = 0;
+  char* p = line;
+  while (*p) {
+    while (*p == ' ') *p++ = '\0';
+    if (!*p) break;
+    if (n == 3) return 4;
+    words[n++] = p;
+    while (*p && *p != ' ') ++p;
+  }
+  return n;
+}
+
+void put_reset_flags(Text& t, uint8_t flags) {
+  if (flags & kResetPowerOn) t.put_flash(LM_F("PORF "));
+  if (flags & kResetExternal) t.put_flash(LM_F("EXTRF "));
+  if (flags & kResetBrownOut) t.put_flash(LM_F("BORF "));
+  if (flags & kResetWatchdog) t.put_flash(LM_F("WDRF "));
+  if (flags == 0) t.put('-');
+}
+
+void put_sensor_cal(Text& t, const SensorCal& c) {
+  t.put_u32(c.white).put('/').put_u32(c.black).put('/').put_u32(c.threshold);
+}
+
+// "OK " / "ERR " then flash text.
+void reply(bool ok, const char* flash_text) {
+  char buf[App::kReplyRoom];
+  Text t(buf, sizeof buf);
+  t.put_flash(ok ? LM_F("OK ") : LM_F("ERR ")).put_flash(flash_text).put('\n');
+  board::serial_write(t.c_str(), t.size());
+}
+
+void note(const char* flash_text) {
+  char buf[App::kReplyRoom];
+  Text t(buf, sizeof buf);
+  t.put_flash(flash_text).put('\n');
+  board::serial_write(t.c_str(), t.size());
+}
+
+void send(Text& t) {
+  t.put('\n');
+  if (!t.overflowed()) board::serial_write(t.c_str(), t.size());
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- boot
+
+void App::boot(uint8_t reset_flags) {
+  settings_ = default_settings();
+  uint8_t bytes[kRecordMaxSize];
+  const uint16_t n = record_size();
+  board::eeprom_read(0, bytes, n);
+  last_load_ = record_decode(bytes, n, &settings_);
+  cal_source_ = last_load_ == LoadResult::Ok ? CalSource::Eeprom : CalSource::Default;
+  apply_settings();
+
+  char buf[kReplyRoom];
+  Text t(buf, sizeof buf);
+  t.put_flash(LM_F("# LineMaster 0.1.0 reset="));
+  put_reset_flags(t, reset_flags);
+  send(t);
+  Text e(buf, sizeof buf);
+  e.put_flash(LM_F("# eeprom: ")).put_flash(load_result_flash_name(last_load_));
+  e.put_flash(last_load_ == LoadResult::Ok ? LM_F(", settings loaded") : LM_F(", using built-in defaults"));
+  send(e);
+}
+
+void App::apply_settings() {
+  pilot_.configure(settings_.config, settings_.cal);
+  board::apply_periods(settings_.config.tick_ms, settings_.config.ping_period_ms);
+}
+
+// ---------------------------------------------------------------- input
+
+void App::on_byte(uint8_t c) {
+  if (accepts_input()) line_kind_ = reader_.feed(c);
+}
+
+void App::poll() {
+  if (saving_ && !board::eeprom_busy()) {
+    saving_ = false;
+    g_saving = nullptr;
+    char buf[kReplyRoom];
+    Text t(buf, sizeof buf);
+    t.put_flash(LM_F("OK saved ")).put_u32(record_size()).put_flash(LM_F(" B crc=")).put_hex16(encoder_.crc());
+    send(t);
+  }
+  if (line_kind_ != LineReader::Result::None && board::serial_room() >= kReplyRoom) {
+    run_line();
+    line_kind_ = LineReader::Result::None;
+  }
+  while (job_ != Job::None && board::serial_room() >= 48) {
+    char buf[48];
+    Text t(buf, sizeof buf);
+    if (job_index_ < param_count()) {
+      t.put_flash(LM_F("# "));
+      param_format(t, settings_, job_index_);
+      if (job_ == Job::Params) {
+        ParamInfo info;
+        param_info(job_index_, &info);
+        t.put_flash(LM_F(" ["));
+        param_format_range(t, info);
+        t.put(']');
+      }
+      ++job_index_;
+      send(t);
+      continue;
+    }
+    if (job_ == Job::StreamDump) {
+      char header[96];
+      Text h(header, sizeof header);
+      telemetry_header(h);
+      if (!board::serial_write(h.c_str(), h.size())) break;
+      streaming_ = true;
+    }
+    job_ = Job::None;
+  }
+}
+
+void App::run_line() {
+  char buf[kReplyRoom];
+  Text t(buf, sizeof buf);
+  if (line_kind_ == LineReader::Result::TooLong) return reply(false, LM_F("line too long (max 48 characters)"));
+  if (line_kind_ == LineReader::Result::BadByte) {
+    t.put_flash(LM_F("ERR bad byte 0x")).put_hex16(reader_.bad_byte()).put_flash(LM_F(" in line; ignored"));
+    return send(t);
+  }
+  char* words[3] = {nullptr, nullptr, nullptr};
+  const uint8_t n = split(reader_.line_buffer(), words);
+  if (n == 0) return;
+  const char* cmd = words[0];
+  const char* a1 = n > 1 ? words[1] : nullptr;
+  const char* a2 = n > 2 ? words[2] : nullptr;
+  const bool too_many = n > 3;
+  const bool no_args = n == 1;
+
+  if (text_equal_flash(cmd, cHelp) && no_args) return reply(true, kHelp);
+  if (text_equal_flash(cmd, cStatus) && no_args) return cmd_status();
+  if (text_equal_flash(cmd, cParams) && no_args) {
+    t.put_flash(LM_F("OK params ")).put_u32(param_count());
+    send(t);
+    job_ = Job::Params;
+    job_index_ = 0;
+    return;
+  }
+  if (text_equal_flash(cmd, cGet)) {
+    if (!a1 || a2) return reply(false, LM_F("usage: get NAME"));
+    return cmd_get(a1);
+  }
+  if (text_equal_flash(cmd, cSet)) {
+    if (!a1 || !a2 || too_many) return reply(false, LM_F("usage: set NAME VALUE"));
+    return cmd_set(a1, a2);
+  }
+  if (text_equal_flash(cmd, cCal)) {
+    if (a2) return reply(false, kUsageCal);
+    return cmd_cal(a1);
+  }
+  if (text_equal_flash(cmd, cSave) && no_args) return cmd_save();
+  if (text_equal_flash(cmd, cLoad) && no_args) return cmd_load();
+  if (text_equal_flash(cmd, cDefaults)) {
+    if (a2) return reply(false, kUsageDefaults);
+    return cmd_defaults(a1);
+  }
+  if (text_equal_flash(cmd, cGo) && no_args) {
+    if (cal_phase_ != CalPhase::Idle) return reply(false, kBusyCal);
+    pilot_.start();
+    return reply(true, cGo);
+  }
+  if (text_equal_flash(cmd, cStop) && no_args) {
+    pilot_.stop();
+    return reply(true, cStop);
+  }
+  if (text_equal_flash(cmd, cStream)) {
+    if (!a1 || a2) return reply(false, kUsageStream);
+    return cmd_stream(a1);
+  }
+  if (text_equal_flash(cmd, cReset) && no_args) {
+    reset_requested_ = true;
+    return reply(true, cReset);
+  }
+  if (text_equal_flash(cmd, cTest)) {
+    if (!a1 || a2 || !text_equal_flash(a1, wHang)) return reply(false, LM_F("usage: test hang"));
+    hang_requested_ = true;
+    return reply(true, LM_F("hang: the watchdog resets in 250 ms"));
+  }
+  t.put_flash(LM_F("ERR unknown command '")).put(cmd).put_flash(LM_F("' (try help)"));
+  send(t);
+}
+
+bool App::busy_reply() {
+  if (saving_) {
+    reply(false, kBusySaving);
+    return true;
+  }
+  if (cal_phase_ != CalPhase::Idle) {
+    reply(false, kBusyCal);
+    return true;
+  }
+  return false;
+}
+
+// ---------------------------------------------------------------- commands
+
+void App::cmd_status() {
+  char buf[kReplyRoom];
+  Text t(buf, sizeof buf);
+  t.put_flash(LM_F("OK state=")).put_flash(state_flash_name(pilot_.fsm().state(), pilot_.running()));
+  t.put_flash(LM_F(" t=")).put_u32(now_ms_);
+  t.put_flash(LM_F(" eeprom=")).put_flash(load_result_flash_name(last_load_));
+  t.put_flash(LM_F(" cal=")).put_u32(static_cast<uint8_t>(cal_source_));
+  t.put_flash(LM_F(" saving=")).put(saving_ ? '1' : '0');
+  t.put_flash(LM_F(" stream=")).put(streaming_ ? '1' : '0');
+  t.put_flash(LM_F(" drops=")).put_u32(drops_);
+  board::append_status(t);
+  send(t);
+}
+
+void App::cmd_get(const char* name) {
+  const int8_t i = param_find(name);
+  char buf[kReplyRoom];
+  Text t(buf, sizeof buf);
+  if (i < 0) {
+    t.put_flash(LM_F("ERR ")).put_flash(kUnknownParam).put(name).put_flash(kTryParams);
+  } else {
+    t.put_flash(LM_F("OK "));
+    param_format(t, settings_, static_cast<uint8_t>(i));
+  }
+  send(t);
+}
+
+void App::cmd_set(const char* name, const char* value) {
+  const int8_t i = param_find(name);
+  char buf[kReplyRoom];
+  Text t(buf, sizeof buf);
+  if (i < 0) {
+    t.put_flash(LM_F("ERR ")).put_flash(kUnknownParam).put(name).put_flash(kTryParams);
+    return send(t);
+  }
+  if (busy_reply()) return;
+  const uint8_t index = static_cast<uint8_t>(i);
+  ParamInfo info;
+  param_info(index, &info);
+  switch (param_set_text(settings_, index, value)) {
+    case SetResult::Ok:
+      if (info.offset >= offsetof(Settings, cal)) cal_source_ = CalSource::Manual;
+      apply_settings();
+      t.put_flash(LM_F("OK "));
+      param_format(t, settings_, index);
+      break;
+    case SetResult::BadValue:
+      t.put_flash(LM_F("ERR bad value '")).put(value).put_flash(LM_F("' for ")).put(name).put_flash(LM_F(": expected "));
+      param_format_range(t, info);
+      break;
+    case SetResult::OutOfRange:
+    case SetResult::UnknownName:
+      t.put_flash(LM_F("ERR out of range: ")).put(name).put(' ');
+      param_format_range(t, info);
+      break;
+  }
+  send(t);
+}
+
+void App::cmd_cal(const char* arg) {
+  char buf[kReplyRoom];
+  Text t(buf, sizeof buf);
+  if (!arg) {
+    t.put_flash(LM_F("OK cal l="));
+    put_sensor_cal(t, settings_.cal.left);
+    t.put_flash(LM_F(" r="));
+    put_sensor_cal(t, settings_.cal.right);
+    t.put_flash(LM_F(" src=")).put_u32(static_cast<uint8_t>(cal_source_));
+    return send(t);
+  }
+  if (busy_reply()) return;
+  if (pilot_.running()) return reply(false, LM_F("busy: running, 'stop' first"));
+  if (text_equal_flash(arg, wWhite)) {
+    calibrator_.reset();
+    cal_phase_ = CalPhase::White;  // the reply comes when the samples are in
+    return;
+  }
+  if (text_equal_flash(arg, wBlack)) {
+    if (calibrator_.white_count() < CalLimits{}.samples) return reply(false, LM_F("cal: run 'cal white' first"));
+    cal_phase_ = CalPhase::Black;
+    return;
+  }
+  if (text_equal_flash(arg, LM_F("reset"))) {
+    settings_.cal = default_calibration();
+    cal_source_ = CalSource::Default;
+    apply_settings();
+    return reply(true, LM_F("cal reset to built-in levels"));
+  }
+  reply(false, kUsageCal);
+}
+
+void App::finish_cal_white() {
+  cal_phase_ = CalPhase::Idle;
+  char buf[kReplyRoom];
+  Text t(buf, sizeof buf);
+  t.put_flash(LM_F("OK cal white l=")).put_u32(calibrator_.white(0).mean());
+  t.put_flash(LM_F(" sd=")).put_fixed(calibrator_.white(0).sigma_x10(), 1);
+  t.put_flash(LM_F(" r=")).put_u32(calibrator_.white(1).mean());
+  t.put_flash(LM_F(" sd=")).put_fixed(calibrator_.white(1).sigma_x10(), 1);
+  send(t);
+}
+
+void App::finish_cal_black() {
+  cal_phase_ = CalPhase::Idle;
+  const CalLimits limits;
+  Calibration result = settings_.cal;
+  const CalCheck check = calibrator_.verify(limits, &result);
+  char buf[kReplyRoom];
+  Text t(buf, sizeof buf);
+  if (check.status == CalStatus::Ok) {
+    settings_.cal = result;
+    cal_source_ = CalSource::Measured;
+    apply_settings();
+    t.put_flash(LM_F("OK cal verified l="));
+    put_sensor_cal(t, result.left);
+    t.put_flash(LM_F(" r="));
+    put_sensor_cal(t, result.right);
+    t.put_flash(LM_F(" (save to keep)"));
+    return send(t);
+  }
+  const uint8_t s = check.sensor;
+  const bool white = check.surface == Surface::White;
+  const SurfaceAccumulator& surface = white ? calibrator_.white(s) : calibrator_.black(s);
+  t.put_flash(LM_F("ERR cal ")).put_flash(cal_status_flash_name(check.status));
+  t.put_flash(s == 0 ? LM_F(" left") : LM_F(" right"));
+  if (check.status == CalStatus::Noisy) {
+    t.put_flash(white ? LM_F(" white sd=") : LM_F(" black sd=")).put_fixed(surface.sigma_x10(), 1);
+    t.put_flash(LM_F(" (need < ")).put_u32(limits.max_sigma_lsb).put(')');
+  } else {
+    t.put_flash(LM_F(" white=")).put_u32(calibrator_.white(s).mean());
+    t.put_flash(LM_F(" black=")).put_u32(calibrator_.black(s).mean());
+    t.put_flash(LM_F(" (need black-white >= ")).put_u32(limits.min_contrast_lsb).put(')');
+  }
+  t.put_flash(LM_F("; unchanged"));
+  send(t);
+}
+
+void App::cmd_save() {
+  if (busy_reply()) return;
+  encoder_.begin(&settings_);
+  g_saving = this;
+  if (!board::eeprom_write(0, encoder_.size(), &App::next_record_byte)) {
+    g_saving = nullptr;
+    return reply(false, kBusySaving);
+  }
+  saving_ = true;  // "OK saved" follows from poll() once the last byte is written
+}
+
+uint8_t App::next_record_byte(uint16_t /*index*/) { return g_saving ? g_saving->encoder_.next() : 0xFF; }
+
+void App::cmd_load() {
+  if (busy_reply()) return;
+  uint8_t bytes[kRecordMaxSize];
+  const uint16_t n = record_size();
+  board::eeprom_read(0, bytes, n);
+  const LoadResult r = record_decode(bytes, n, &settings_);
+  char buf[kReplyRoom];
+  Text t(buf, sizeof buf);
+  if (r == LoadResult::Ok) {
+    last_load_ = r;
+    cal_source_ = CalSource::Eeprom;
+    apply_settings();
+    t.put_flash(LM_F("OK loaded"));
+  } else {
+    t.put_flash(LM_F("ERR eeprom ")).put_flash(load_result_flash_name(r)).put_flash(LM_F("; settings unchanged"));
+  }
+  send(t);
+}
+
+void App::cmd_defaults(const char* arg) {
+  if (busy_reply()) return;
+  const bool paper = arg && text_equal_flash(arg, wPaper);
+  if (arg && !paper && !text_equal_flash(arg, wTuned)) return reply(false, kUsageDefaults);
+  settings_.config = paper ? paper_config() : tuned_config();
+  apply_settings();
+  reply(true, paper ? LM_F("defaults paper (calibration kept; save to keep)")
+                    : LM_F("defaults tuned (calibration kept; save to keep)"));
+}
+
+void App::cmd_stream(const char* arg) {
+  if (text_equal_flash(arg, wOn)) {
+    reply(true, LM_F("stream on"));
+    job_ = Job::StreamDump;  // parameters as '# name=value', then the CSV header
+    job_index_ = 0;
+    return;
+  }
+  if (text_equal_flash(arg, wOff)) {
+    streaming_ = false;
+    if (job_ == Job::StreamDump) job_ = Job::None;
+    return reply(true, LM_F("stream off"));
+  }
+  reply(false, kUsageStream);
+}
+
+// ---------------------------------------------------------------- tick
+
+MotorCommand App::tick(uint32_t now_ms, const uint16_t* left, const uint16_t* right, uint8_t n,
+                       const EchoSample* echoes, uint8_t n_echoes) {
+  now_ms_ = now_ms;
+  if (cal_phase_ != CalPhase::Idle) {
+    for (uint8_t i = 0; i < n; ++i) {
+      if (cal_phase_ == CalPhase::White) calibrator_.add_white(left[i], right[i]);
+      else calibrator_.add_black(left[i], right[i]);
+    }
+    const uint8_t need = CalLimits{}.samples;
+    if (cal_phase_ == CalPhase::White && calibrator_.white_count() >= need) finish_cal_white();
+    else if (cal_phase_ == CalPhase::Black && calibrator_.black_count() >= need) finish_cal_black();
+  }
+
+  const PilotOutputs out = pilot_.tick(PilotInputs{left, right, n, echoes, n_echoes});
+  if (out.gave_up) note(LM_F("# lost: line not found within search_ms, stopped"));
+  if (streaming_) {
+    char buf[112];
+    Text t(buf, sizeof buf);
+    telemetry_row(t, now_ms, n ? left[n - 1] : 0, n ? right[n - 1] : 0, out, echoes, n_echoes);
+    if (t.overflowed() || !board::serial_write(t.c_str(), t.size())) ++drops_;
+  }
+  return out.command;
+}
+
+}  // namespace lm

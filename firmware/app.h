@@ -1,0 +1,101 @@
+// The firmware's behaviour apart from registers: boot (settings from EEPROM),
+// the serial protocol (docs/serial.md), calibration, saving, telemetry, and one
+// control tick through lm::Pilot. main.cpp feeds it bytes and ticks and writes
+// its motor commands; host tests drive it the same way with a fake board.
+//
+//   lm::App app;
+//   app.boot(reset_flags);
+//   for (;;) {
+//     while (uart_read(&c)) app.on_byte(c);
+//     app.poll();
+//     if (tick) motors(app.tick(now_ms, left, right, n, echoes, n_echo));
+//   }
+#pragma once
+#include <stdint.h>
+
+#include "core/calibration.h"
+#include "core/pilot.h"
+#include "line_reader.h"
+#include "record.h"
+#include "settings.h"
+#include "text.h"
+
+namespace lm {
+
+// MCUSR bits as the boot code saved them.
+constexpr uint8_t kResetPowerOn = 1 << 0;
+constexpr uint8_t kResetExternal = 1 << 1;
+constexpr uint8_t kResetBrownOut = 1 << 2;
+constexpr uint8_t kResetWatchdog = 1 << 3;
+
+class App {
+ public:
+  static constexpr uint8_t kReplyRoom = 120;  // TX room a command needs before it runs; longest reply
+
+  void boot(uint8_t reset_flags);
+  // Feed received bytes only while this is true: a completed line waits in
+  // the reader (and further bytes in the UART's buffer) until poll() runs it.
+  bool accepts_input() const { return line_kind_ == LineReader::Result::None; }
+  void on_byte(uint8_t c);
+  void poll();  // runs a pending command, continues listings, finishes a save
+  MotorCommand tick(uint32_t now_ms, const uint16_t* left, const uint16_t* right, uint8_t n,
+                    const EchoSample* echoes, uint8_t n_echoes);
+
+  uint8_t samples_per_tick() const { return settings_.config.samples_per_tick; }
+  uint16_t tick_ms() const { return settings_.config.tick_ms; }
+  uint16_t ping_ms() const { return settings_.config.ping_period_ms; }
+  bool reset_requested() const { return reset_requested_; }
+  bool hang_requested() const { return hang_requested_; }
+
+  // For tests and the status line.
+  const Settings& settings() const { return settings_; }
+  const Pilot& pilot() const { return pilot_; }
+  uint16_t telemetry_drops() const { return drops_; }
+  LoadResult last_load() const { return last_load_; }
+  bool saving() const { return saving_; }
+
+  // The EEPROM writer's byte source (board::eeprom_write calls it).
+  static uint8_t next_record_byte(uint16_t index);
+
+ private:
+  enum class CalPhase : uint8_t { Idle, White, Black };
+  enum class Job : uint8_t { None, Params, StreamDump };
+  enum class CalSource : uint8_t { Default, Eeprom, Measured, Manual };
+
+  void run_line();
+  void cmd_status();
+  void cmd_get(const char* name);
+  void cmd_set(const char* name, const char* value);
+  void cmd_cal(const char* arg);
+  void cmd_save();
+  void cmd_load();
+  void cmd_defaults(const char* arg);
+  void cmd_stream(const char* arg);
+  void finish_cal_white();
+  void finish_cal_black();
+  void apply_settings();
+  bool busy_reply();  // replies ERR busy and returns true when a save or calibration is under way
+
+
+  Settings settings_ = default_settings();
+  Pilot pilot_;
+  LineReader reader_;
+  LineReader::Result line_kind_ = LineReader::Result::None;  // a completed line waiting for poll()
+
+  Calibrator calibrator_;
+  CalPhase cal_phase_ = CalPhase::Idle;
+  CalSource cal_source_ = CalSource::Default;
+
+  Job job_ = Job::None;
+  uint8_t job_index_ = 0;
+  bool streaming_ = false;
+  bool saving_ = false;
+  bool reset_requested_ = false;
+  bool hang_requested_ = false;
+  uint16_t drops_ = 0;
+  LoadResult last_load_ = LoadResult::Empty;
+  RecordEncoder encoder_;
+  uint32_t now_ms_ = 0;
+};
+
+}  // namespace lm

@@ -1,0 +1,19 @@
+// What the application needs from the board, one function each. The firmware
+// implements these on the hal (board_avr.cpp); host tests implement them on
+// memory (tests/firmware/fake_board.cpp). Chosen at link time: no virtuals.
+#pragma once
+#include <stdint.h>
+
+#include "text.h"
+
+namespace board {
+
+uint8_t serial_room();                               // free bytes in the TX buffer
+bool serial_write(const char* s, uint8_t n);          // all or nothing, never blocks
+void eeprom_read(uint16_t addr, uint8_t* dst, uint16_t n);
+bool eeprom_write(uint16_t addr, uint16_t n, uint8_t (*next_byte)(uint16_t));  // background
+bool eeprom_busy();
+void apply_periods(uint16_t tick_ms, uint16_t ping_ms);
+void append_status(lm::Text& out);                    // reset cause, stack, timing, overruns
+
+}  // namespace board

@@ -1,0 +1,34 @@
+// board.h on the ATmega328P hal.
+#include "board.h"
+
+#include "hal/eeprom.h"
+#include "hal/progmem.h"
+#include "hal/system.h"
+#include "hal/tick.h"
+#include "hal/uart.h"
+#include "hal/ultrasonic.h"
+#include "work_meter.h"
+
+namespace board {
+
+uint8_t serial_room() { return hal::uart_tx_room(); }
+bool serial_write(const char* s, uint8_t n) { return hal::uart_write(s, n); }
+void eeprom_read(uint16_t addr, uint8_t* dst, uint16_t n) { hal::eeprom_read(addr, dst, n); }
+bool eeprom_write(uint16_t addr, uint16_t n, uint8_t (*next_byte)(uint16_t)) {
+  return hal::eeprom_write_async(addr, n, next_byte);
+}
+bool eeprom_busy() { return hal::eeprom_busy(); }
+
+void apply_periods(uint16_t tick_ms, uint16_t ping_ms) {
+  hal::tick_set_period(tick_ms);
+  hal::ultrasonic_set_period(ping_ms);
+}
+
+void append_status(lm::Text& t) {
+  t.put_flash(LM_F(" stack_free=")).put_u32(hal::stack_unused());
+  t.put_flash(LM_F(" work_us=")).put_u32(lm::work_meter.last_us()).put('/').put_u32(lm::work_meter.max_us());
+  t.put_flash(LM_F(" missed=")).put_u32(hal::ticks_missed());
+  t.put_flash(LM_F(" rx_overruns=")).put_u32(hal::uart_rx_overruns());
+}
+
+}  // namespace board

@@ -1,0 +1,32 @@
+#include "line_reader.h"
+
+namespace lm {
+
+LineReader::Result LineReader::feed(uint8_t c) {
+  if (c == '\r' || c == '\n') {
+    Result r = Result::Line;
+    if (bad_) r = Result::BadByte;
+    else if (too_long_) r = Result::TooLong;
+    else if (len_ == 0) r = Result::None;
+    buf_[len_] = '\0';
+    len_ = 0;
+    too_long_ = bad_ = false;
+    return r;
+  }
+  if (c < 0x20 || c > 0x7E) {
+    if (c == '\t') c = ' ';
+    else {
+      if (!bad_) bad_byte_ = c;
+      bad_ = true;
+      return Result::None;
+    }
+  }
+  if (len_ >= kMaxLine) {
+    too_long_ = true;
+    return Result::None;
+  }
+  buf_[len_++] = static_cast<char>(c);
+  return Result::None;
+}
+
+}  // namespace lm

@@ -1,0 +1,33 @@
+// The telemetry CSV, one row per control tick while streaming. It is also the
+// format of recorded traces: `lmsim replay` feeds the recorded inputs back to
+// the firmware and compares its decisions (state, PWM) with the recorded ones.
+//
+// Columns (docs/serial.md):
+//   t_ms      firmware clock at the tick
+//   raw_l/r   last ADC sample of the tick (0..1023)
+//   filt_l/r  5-sample median the controller used
+//   echo_us   echo widths of the pings that ended since the previous row,
+//             ';'-separated; '-' none ended; 'none' no echo; 'noresp'; 'stuck'
+//   dist_mm   latest distance: mm, '<20', '>4000', 'none', 'fault'
+//   state     FOLLOW DETECT AVOID RECOVER SEARCH, or IDLE when stopped
+//   seen      1 when the line is seen (or tracked between the sensors)
+//   err       line error in permille (+ = line to the left)
+//   u         controller output, PWM counts
+//   pwm_l/r   duty 0..255
+//   dir       left then right: F forward, R reverse, B brake, C coast
+//
+//   lm::Text t(buf, sizeof buf);
+//   lm::telemetry_row(t, now_ms, raw_l, raw_r, out, echoes, n);
+#pragma once
+#include <stdint.h>
+
+#include "core/pilot.h"
+#include "text.h"
+
+namespace lm {
+
+void telemetry_header(Text& out);
+void telemetry_row(Text& out, uint32_t t_ms, uint16_t raw_l, uint16_t raw_r, const PilotOutputs& p,
+                   const EchoSample* echoes, uint8_t echo_count);
+
+}  // namespace lm

@@ -1,0 +1,118 @@
+#include "text.h"
+
+#include "hal/progmem.h"
+
+namespace lm {
+
+Text::Text(char* buf, uint8_t capacity) : buf_(buf), cap_(capacity) {
+  if (cap_ > 0) buf_[0] = '\0';
+}
+
+Text& Text::put(char c) {
+  if (len_ + 1 < cap_) {
+    buf_[len_++] = c;
+    buf_[len_] = '\0';
+  } else {
+    overflow_ = true;
+  }
+  return *this;
+}
+
+Text& Text::put(const char* s) {
+  while (*s) put(*s++);
+  return *this;
+}
+
+Text& Text::put_flash(const char* s) {
+  for (char c; (c = static_cast<char>(lm_flash_byte(s))) != '\0'; ++s) put(c);
+  return *this;
+}
+
+Text& Text::put_u32(uint32_t v) {
+  char digits[10];
+  uint8_t n = 0;
+  do {
+    digits[n++] = static_cast<char>('0' + v % 10);
+    v /= 10;
+  } while (v != 0);
+  while (n > 0) put(digits[--n]);
+  return *this;
+}
+
+Text& Text::put_i32(int32_t v) {
+  if (v < 0) {
+    put('-');
+    return put_u32(static_cast<uint32_t>(-(v + 1)) + 1u);
+  }
+  return put_u32(static_cast<uint32_t>(v));
+}
+
+Text& Text::put_fixed(int32_t v, uint8_t decimals) {
+  if (decimals == 0) return put_i32(v);
+  uint32_t scale = 1;
+  for (uint8_t i = 0; i < decimals; ++i) scale *= 10;
+  uint32_t mag = v < 0 ? static_cast<uint32_t>(-(v + 1)) + 1u : static_cast<uint32_t>(v);
+  if (v < 0) put('-');
+  put_u32(mag / scale).put('.');
+  uint32_t frac = mag % scale;
+  for (uint32_t s = scale / 10; s > 0; s /= 10) {
+    put(static_cast<char>('0' + frac / s));
+    frac %= s;
+  }
+  return *this;
+}
+
+Text& Text::put_hex16(uint16_t v) {
+  for (int8_t shift = 12; shift >= 0; shift -= 4) {
+    const uint8_t nib = (v >> shift) & 0xF;
+    put(static_cast<char>(nib < 10 ? '0' + nib : 'A' + nib - 10));
+  }
+  return *this;
+}
+
+bool parse_fixed(const char* s, uint8_t decimals, int32_t* out) {
+  bool negative = false;
+  if (*s == '-' || *s == '+') negative = *s++ == '-';
+  const uint32_t kMax = 2000000000UL;
+  uint32_t value = 0;
+  uint8_t int_digits = 0;
+  for (; *s >= '0' && *s <= '9'; ++s, ++int_digits) {
+    if (value > (kMax - 9) / 10) return false;
+    value = value * 10 + static_cast<uint32_t>(*s - '0');
+  }
+  uint8_t frac_digits = 0;
+  if (*s == '.') {
+    ++s;
+    for (; *s >= '0' && *s <= '9'; ++s, ++frac_digits) {
+      if (frac_digits >= decimals) return false;
+      if (value > (kMax - 9) / 10) return false;
+      value = value * 10 + static_cast<uint32_t>(*s - '0');
+    }
+    if (frac_digits == 0 && int_digits == 0) return false;
+  }
+  if (*s != '\0' || (int_digits == 0 && frac_digits == 0)) return false;
+  for (; frac_digits < decimals; ++frac_digits) {
+    if (value > kMax / 10) return false;
+    value *= 10;
+  }
+  *out = negative ? -static_cast<int32_t>(value) : static_cast<int32_t>(value);
+  return true;
+}
+
+bool text_equal(const char* a, const char* b) {
+  while (*a && *a == *b) {
+    ++a;
+    ++b;
+  }
+  return *a == *b;
+}
+
+bool text_equal_flash(const char* ram, const char* flash) {
+  for (;; ++ram, ++flash) {
+    const char f = static_cast<char>(lm_flash_byte(flash));
+    if (*ram != f) return false;
+    if (f == '\0') return true;
+  }
+}
+
+}  // namespace lm

@@ -1,0 +1,44 @@
+// Small text building and number parsing for the serial protocol: no printf,
+// no float, no heap. Fixed-point values print with their decimals
+// (4800 with 3 decimals -> "4.800").
+//
+//   char buf[32];
+//   lm::Text t(buf, sizeof buf);
+//   t.put("kp=").put_fixed(4800, 3);   // "kp=4.800", NUL-terminated
+//   int32_t v;
+//   bool ok = lm::parse_fixed("4.8", 3, &v);   // v = 4800
+#pragma once
+#include <stdint.h>
+
+namespace lm {
+
+class Text {
+ public:
+  Text(char* buf, uint8_t capacity);  // capacity includes the terminating NUL
+  Text& put(char c);
+  Text& put(const char* s);
+  Text& put_flash(const char* flash_s);
+  Text& put_u32(uint32_t v);
+  Text& put_i32(int32_t v);
+  Text& put_fixed(int32_t v, uint8_t decimals);  // decimals 0..3
+  Text& put_hex16(uint16_t v);
+  const char* c_str() const { return buf_; }
+  uint8_t size() const { return len_; }
+  bool overflowed() const { return overflow_; }
+
+ private:
+  char* buf_;
+  uint8_t cap_;
+  uint8_t len_ = 0;
+  bool overflow_ = false;
+};
+
+// Parses an optionally signed decimal with at most `decimals` fraction digits
+// into value * 10^decimals. Rejects empty strings, junk, more fraction digits
+// than allowed, and magnitudes beyond +-2e9.
+bool parse_fixed(const char* s, uint8_t decimals, int32_t* out);
+
+bool text_equal(const char* a, const char* b);
+bool text_equal_flash(const char* ram, const char* flash);
+
+}  // namespace lm

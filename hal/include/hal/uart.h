@@ -1,0 +1,29 @@
+// USART0 at 115200 8N1 with interrupt-driven ring buffers.
+// Owns: USART0, pins D0 (RXD) and D1 (TXD), USART_RX_vect, USART_UDRE_vect.
+//
+// U2X0 = 1, UBRR0 = 16: 16 MHz / (8 * 17) = 117647 baud, +2.1 % from
+// 115200 (the same setting Optiboot and the Arduino core use). Writing never
+// blocks: uart_write() takes a whole string or nothing, so a caller can drop a
+// telemetry line rather than stall the control loop. Received bytes beyond the
+// RX ring are dropped and counted.
+//
+//   hal::uart_init();
+//   if (hal::uart_tx_room() >= n) hal::uart_write(line, n);
+//   uint8_t c;
+//   while (hal::uart_read(&c)) handle(c);
+#pragma once
+#include <stdint.h>
+
+namespace hal {
+
+constexpr uint8_t kUartRxSize = 32;   // powers of two
+constexpr uint8_t kUartTxSize = 128;
+
+void uart_init();
+bool uart_read(uint8_t* c);
+uint8_t uart_tx_room();
+bool uart_write(const char* s, uint8_t n);  // all n bytes, or none (false)
+bool uart_tx_idle();                        // ring empty and last byte shifted out
+uint16_t uart_rx_overruns();
+
+}  // namespace hal

@@ -1,0 +1,86 @@
+#include "hal/uart.h"
+
+#include <avr/interrupt.h>
+#include <avr/io.h>
+#include <util/atomic.h>
+
+namespace hal {
+namespace {
+
+static_assert((kUartRxSize & (kUartRxSize - 1)) == 0, "RX size must be a power of two");
+static_assert((kUartTxSize & (kUartTxSize - 1)) == 0, "TX size must be a power of two");
+
+uint8_t rx_[kUartRxSize];
+volatile uint8_t rx_head_, rx_tail_;
+uint8_t tx_[kUartTxSize];
+volatile uint8_t tx_head_, tx_tail_;
+volatile uint16_t rx_overruns_;
+
+}  // namespace
+
+void uart_init() {
+  UBRR0 = 16;
+  UCSR0A = _BV(U2X0);
+  UCSR0C = _BV(UCSZ01) | _BV(UCSZ00);                // 8N1
+  UCSR0B = _BV(RXEN0) | _BV(TXEN0) | _BV(RXCIE0);
+}
+
+bool uart_read(uint8_t* c) {
+  const uint8_t tail = rx_tail_;
+  if (tail == rx_head_) return false;
+  *c = rx_[tail];
+  rx_tail_ = static_cast<uint8_t>((tail + 1) & (kUartRxSize - 1));
+  return true;
+}
+
+uint8_t uart_tx_room() {
+  uint8_t used;
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { used = static_cast<uint8_t>((tx_head_ - tx_tail_) & (kUartTxSize - 1)); }
+  return static_cast<uint8_t>(kUartTxSize - 1 - used);
+}
+
+bool uart_write(const char* s, uint8_t n) {
+  if (uart_tx_room() < n) return false;
+  uint8_t head = tx_head_;
+  for (uint8_t i = 0; i < n; ++i) {
+    tx_[head] = static_cast<uint8_t>(s[i]);
+    head = static_cast<uint8_t>((head + 1) & (kUartTxSize - 1));
+  }
+  tx_head_ = head;
+  UCSR0A = static_cast<uint8_t>(UCSR0A | _BV(TXC0));  // clear TX complete (write 1)
+  UCSR0B |= _BV(UDRIE0);
+  return true;
+}
+
+bool uart_tx_idle() {
+  return tx_head_ == tx_tail_ && (UCSR0A & _BV(TXC0));
+}
+
+uint16_t uart_rx_overruns() {
+  uint16_t n;
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { n = rx_overruns_; }
+  return n;
+}
+
+ISR(USART_RX_vect) {
+  const uint8_t c = UDR0;
+  const uint8_t next = static_cast<uint8_t>((rx_head_ + 1) & (kUartRxSize - 1));
+  if (next == rx_tail_) {
+    rx_overruns_ = rx_overruns_ + 1;
+    return;
+  }
+  rx_[rx_head_] = c;
+  rx_head_ = next;
+}
+
+ISR(USART_UDRE_vect) {
+  const uint8_t tail = tx_tail_;
+  if (tail == tx_head_) {
+    UCSR0B &= static_cast<uint8_t>(~_BV(UDRIE0));
+    return;
+  }
+  UDR0 = tx_[tail];
+  tx_tail_ = static_cast<uint8_t>((tail + 1) & (kUartTxSize - 1));
+}
+
+}  // namespace hal

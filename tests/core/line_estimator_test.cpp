@@ -1,0 +1,109 @@
+#include "core/line_estimator.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+const lm::Calibration& cal() {
+  static const lm::Calibration c{{100, 900, 500}, {100, 900, 500}};
+  return c;
+}
+
+// Paper: S = 1 when V > V_th, e = (S_L - S_R)/2; both white = lost.
+TEST(LineEstimator, BinaryTruthTable) {
+  struct Case { uint16_t l, r; int16_t e; bool seen; };
+  const Case cases[] = {
+      {100, 100, 0, false},   // both white
+      {900, 100, 500, true},  // left on black: line to the left, e = +0.5
+      {100, 900, -500, true},
+      {900, 900, 0, true},    // both black
+      {500, 100, 0, false},   // exactly at threshold is not black (V > V_th)
+      {501, 100, 500, true},
+  };
+  lm::LineEstimator est;
+  est.configure(lm::LineMode::Binary, cal());
+  for (const auto& c : cases) {
+    const lm::LineReading r = est.update(c.l, c.r);
+    EXPECT_EQ(r.error_permille, c.e) << c.l << "," << c.r;
+    EXPECT_EQ(r.seen, c.seen) << c.l << "," << c.r;
+  }
+}
+
+TEST(LineEstimator, BlacknessMapsWhiteToZeroBlackToThousand) {
+  const lm::SensorCal s{100, 900, 500};
+  struct Case { uint16_t adc, permille; };
+  const Case cases[] = {{0, 0}, {100, 0}, {500, 500}, {300, 250}, {900, 1000}, {1023, 1000}};
+  for (const auto& c : cases) EXPECT_EQ(lm::blackness_permille(c.adc, s), c.permille) << c.adc;
+  // Unusable calibration (black <= white) falls back to the threshold.
+  EXPECT_EQ(lm::blackness_permille(600, lm::SensorCal{500, 500, 500}), 1000);
+  EXPECT_EQ(lm::blackness_permille(400, lm::SensorCal{500, 500, 500}), 0);
+}
+
+TEST(LineEstimator, WeightedErrorIsHalfTheDifference) {
+  lm::LineEstimator est;
+  est.configure(lm::LineMode::Weighted, cal());
+  struct Case { uint16_t l, r; int16_t e; };
+  const Case cases[] = {{500, 100, 250}, {900, 100, 500}, {100, 340, -150}, {900, 900, 0}, {700, 500, 125}};
+  for (const auto& c : cases) {
+    const lm::LineReading r = est.update(c.l, c.r);
+    EXPECT_EQ(r.error_permille, c.e);
+    EXPECT_TRUE(r.seen);
+  }
+}
+
+TEST(LineEstimator, WeightedStartsLostUntilLineSeen) {
+  lm::LineEstimator est;
+  est.configure(lm::LineMode::Weighted, cal());
+  lm::LineReading r = est.update(100, 100);
+  EXPECT_FALSE(r.seen);
+  EXPECT_EQ(r.error_permille, 0);
+}
+
+// The straddling case: centred on a 2 cm line with 3 cm spacing reads white on
+// both sides and must count as seen, not lost.
+TEST(LineEstimator, WeightedCentredBetweenSensorsIsSeen) {
+  lm::LineEstimator est;
+  est.configure(lm::LineMode::Weighted, cal());
+  est.update(340, 100);  // line touching the left sensor's inner edge (c = 300)
+  for (int i = 0; i < 50; ++i) {
+    const lm::LineReading r = est.update(100, 100);
+    ASSERT_TRUE(r.seen);
+    ASSERT_EQ(r.error_permille, 0);
+  }
+}
+
+// After a sensor was mostly over the line, both-white means it slipped outside:
+// lost, holding full error toward that side.
+TEST(LineEstimator, WeightedLostOutsideHoldsSide) {
+  lm::LineEstimator est;
+  est.configure(lm::LineMode::Weighted, cal());
+  est.update(500, 100);
+  est.update(900, 100);   // left fully black (peak 1000)
+  est.update(400, 100);   // outer edge
+  lm::LineReading r = est.update(100, 100);
+  EXPECT_FALSE(r.seen);
+  EXPECT_EQ(r.error_permille, 500);
+  r = est.update(100, 100);
+  EXPECT_FALSE(r.seen);
+  EXPECT_EQ(r.error_permille, 500);
+  // Right side likewise.
+  est.reset();
+  est.update(100, 900);
+  r = est.update(100, 100);
+  EXPECT_FALSE(r.seen);
+  EXPECT_EQ(r.error_permille, -500);
+  // Seen again: tracking resumes.
+  r = est.update(100, 500);
+  EXPECT_TRUE(r.seen);
+  EXPECT_EQ(r.error_permille, -250);
+}
+
+TEST(LineEstimator, ResetForgetsTheSide) {
+  lm::LineEstimator est;
+  est.configure(lm::LineMode::Weighted, cal());
+  est.update(300, 100);
+  est.reset();
+  EXPECT_FALSE(est.update(100, 100).seen);
+}
+
+}  // namespace

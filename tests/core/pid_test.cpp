@@ -1,0 +1,133 @@
+#include "core/pid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+lm::Pid paper_pid() {
+  lm::Pid p;
+  p.configure({4800, 22000, 180}, 50, 50000, 255, false);
+  p.reset(0);
+  return p;
+}
+
+// Reference: the paper's control law in double precision.
+struct PaperPid {
+  double kp = 4.8, ki = 22.0, kd = 0.18, ts = 0.05, integral = 0, prev = 0;
+  double step(double e) {
+    integral += e * ts;
+    integral = std::max(-50.0, std::min(50.0, integral));
+    const double d = (e - prev) / ts;
+    prev = e;
+    return kp * e + ki * integral + kd * d;
+  }
+};
+
+TEST(Pid, MatchesPaperLawWithinRounding) {
+  lm::Pid pid = paper_pid();
+  PaperPid ref;
+  const int16_t errors[] = {0, 500, 500, 500, 0, -500, -500, 0, 0, 500, 250, -250, 0};
+  for (int16_t e : errors) {
+    const double u = ref.step(e / 1000.0);
+    EXPECT_NEAR(pid.step(e), std::max(-255.0, std::min(255.0, u)), 0.51) << "e=" << e;
+  }
+}
+
+// Table: single steps from rest (integral 0, previous error 0).
+TEST(Pid, FirstStepTable) {
+  struct Case { lm::PidGains g; int16_t e; int16_t u; };
+  const Case cases[] = {
+      {{4800, 0, 0}, 500, 2},          // 2.4 -> 2
+      {{4800, 22000, 180}, 500, 5},    // 2.4 + 0.55 + 1.8 = 4.75 -> 5
+      {{200000, 0, 0}, 500, 100},
+      {{200000, 0, 0}, -500, -100},
+      {{1000000, 0, 0}, 1000, 255},    // clipped
+      {{0, 0, 100000}, 1000, 255},     // derivative kick clipped
+  };
+  for (const auto& c : cases) {
+    lm::Pid p;
+    p.configure(c.g, 50, 50000, 255, false);
+    p.reset(0);
+    EXPECT_EQ(p.step(c.e), c.u) << c.g.kp_milli << "/" << c.g.ki_milli << "/" << c.g.kd_milli;
+  }
+}
+
+// The paper's clamp |integral| <= 50: with Ki = 1 the I term can reach 50 PWM and no more.
+TEST(Pid, IntegralClampedAtFifty) {
+  lm::Pid p;
+  p.configure({0, 1000, 0}, 50, 50000, 255, false);
+  p.reset(0);
+  int16_t u = 0;
+  for (int i = 0; i < 10000; ++i) u = p.step(1000);  // 500 s of e = 1
+  EXPECT_EQ(u, 50);
+  EXPECT_EQ(p.i_term_upwm(), 50 * 1000000);
+  for (int i = 0; i < 10000; ++i) u = p.step(-1000);
+  EXPECT_EQ(u, -50);
+}
+
+TEST(Pid, ConditionalIntegrationStopsWindup) {
+  lm::Pid free_pid, guarded;
+  free_pid.configure({200000, 50000, 0}, 50, 50000, 255, false);
+  guarded.configure({200000, 50000, 0}, 50, 50000, 255, true);
+  free_pid.reset(0);
+  guarded.reset(0);
+  for (int i = 0; i < 200; ++i) {  // 10 s saturated
+    free_pid.step(1000);
+    guarded.step(1000);
+  }
+  EXPECT_GT(free_pid.i_term_upwm(), guarded.i_term_upwm());
+  EXPECT_LE(guarded.i_term_upwm(), 60 * 1000000);  // grew only until the output hit the limit
+  // The guarded controller leaves saturation at once when the error reverses.
+  EXPECT_LT(guarded.step(-200), 255);
+  EXPECT_EQ(free_pid.step(-200), 255);
+}
+
+TEST(Pid, GainChangeWithoutBump) {
+  lm::Pid p;
+  p.configure({100000, 40000, 0}, 50, 50000, 255, false);
+  p.reset(0);
+  for (int i = 0; i < 20; ++i) p.step(100);
+  const int16_t before = p.step(100);
+  p.set_gains({100000, 80000, 0});  // doubling Ki must not double the I term
+  const int16_t after = p.step(100);
+  EXPECT_LE(std::abs(after - before), 1);
+}
+
+TEST(Pid, ResetTakesErrorWithoutDerivativeKick) {
+  lm::Pid p;
+  p.configure({0, 0, 10000}, 50, 50000, 255, false);
+  p.reset(500);
+  EXPECT_EQ(p.step(500), 0);
+  EXPECT_EQ(p.step(0), -100);  // 10 * -0.5 / 0.05
+}
+
+// Properties over random gains and errors: output within limits, I term within its clamp.
+TEST(Pid, OutputAndIntegralAlwaysWithinLimits) {
+  std::mt19937 rng(1234);
+  std::uniform_int_distribution<int32_t> kp(0, 1000000), ki(0, 1000000), kd(0, 100000), lim(0, 1000000);
+  std::uniform_int_distribution<int> err(-1000, 1000), limit(0, 255), dt(1, 1000);
+  for (int trial = 0; trial < 300; ++trial) {
+    lm::Pid p;
+    const int16_t out_limit = static_cast<int16_t>(limit(rng));
+    p.configure({kp(rng), ki(rng), kd(rng)}, static_cast<uint16_t>(dt(rng)), lim(rng), out_limit, trial % 2);
+    p.reset(0);
+    for (int k = 0; k < 200; ++k) {
+      const int16_t u = p.step(static_cast<int16_t>(err(rng)));
+      ASSERT_LE(std::abs(u), out_limit);
+      ASSERT_LE(std::abs(p.i_term_upwm()), p.i_term_limit_upwm());
+    }
+  }
+}
+
+TEST(Pid, GainsClampedToSafeRange) {
+  lm::Pid p;
+  p.configure({2000000000, -5, 900000000}, 0, -1, 255, false);
+  EXPECT_EQ(p.gains().kp_milli, lm::Pid::Limits::kMaxKpMilli);
+  EXPECT_EQ(p.gains().ki_milli, 0);
+  EXPECT_EQ(p.gains().kd_milli, lm::Pid::Limits::kMaxKdMilli);
+}
+
+}  // namespace

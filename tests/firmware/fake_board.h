@@ -1,0 +1,23 @@
+// board.h on memory, for host tests of the firmware logic.
+#pragma once
+#include <stdint.h>
+
+#include <string>
+#include <vector>
+
+struct FakeBoard {
+  std::string tx;                      // everything the firmware wrote
+  uint8_t room = 127;                  // what serial_room() reports
+  std::vector<uint8_t> eeprom = std::vector<uint8_t>(1024, 0xFF);
+  bool eeprom_async = false;           // true: writes wait for finish_eeprom()
+  uint16_t write_addr = 0, write_left = 0, write_index = 0;
+  uint8_t (*source)(uint16_t) = nullptr;
+  uint16_t tick_ms = 0, ping_ms = 0;
+  int eeprom_writes = 0;
+
+  void finish_eeprom();                // completes a pending background write
+  std::vector<std::string> lines() const;
+  void reset() { *this = FakeBoard(); }
+};
+
+extern FakeBoard fake;

@@ -1,0 +1,114 @@
+#include "params.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+namespace {
+
+std::string format(const lm::Settings& s, const char* name) {
+  char buf[48];
+  lm::Text t(buf, sizeof buf);
+  lm::param_format(t, s, static_cast<uint8_t>(lm::param_find(name)));
+  return t.c_str();
+}
+
+TEST(Params, NamesAreUniqueAndFindable) {
+  std::set<std::string> names;
+  for (uint8_t i = 0; i < lm::param_count(); ++i) {
+    lm::ParamInfo info;
+    lm::param_info(i, &info);
+    EXPECT_TRUE(names.insert(info.name).second) << info.name;
+    EXPECT_EQ(lm::param_find(info.name), i);
+    EXPECT_LE(info.min, info.max) << info.name;
+  }
+  EXPECT_EQ(lm::param_find("nope"), -1);
+  EXPECT_EQ(lm::param_find(""), -1);
+  EXPECT_EQ(lm::param_find("k"), -1);  // prefixes do not match
+}
+
+// Every default lies inside its documented range, so a fresh record always loads.
+TEST(Params, DefaultsAreInRange) {
+  for (const lm::Settings& s : {lm::default_settings(), lm::Settings{lm::paper_config(), lm::default_calibration()}}) {
+    for (uint8_t i = 0; i < lm::param_count(); ++i) {
+      lm::ParamInfo info;
+      lm::param_info(i, &info);
+      EXPECT_TRUE(lm::param_in_range(info, lm::param_get_raw(s, i))) << info.name;
+    }
+  }
+}
+
+TEST(Params, FormatsWithUnitsScale) {
+  const lm::Settings s{lm::paper_config(), lm::default_calibration()};
+  EXPECT_EQ(format(s, "kp"), "kp=4.800");
+  EXPECT_EQ(format(s, "ki"), "ki=22.000");
+  EXPECT_EQ(format(s, "kd"), "kd=0.180");
+  EXPECT_EQ(format(s, "i_limit"), "i_limit=50.000");
+  EXPECT_EQ(format(s, "temp_c"), "temp_c=20.0");
+  EXPECT_EQ(format(s, "line_mode"), "line_mode=binary");
+  EXPECT_EQ(format(s, "controller"), "controller=pid");
+  EXPECT_EQ(format(s, "search_dir"), "search_dir=last");
+  EXPECT_EQ(format(s, "base_pwm"), "base_pwm=150");
+  EXPECT_EQ(format(s, "th_l"), "th_l=475");
+}
+
+TEST(Params, SetTable) {
+  struct Case { const char* name; const char* value; lm::SetResult result; const char* shown; };
+  const Case cases[] = {
+      {"kp", "5.2", lm::SetResult::Ok, "kp=5.200"},
+      {"kp", "1000", lm::SetResult::Ok, "kp=1000.000"},
+      {"kp", "1000.001", lm::SetResult::OutOfRange, "kp=1000.000"},
+      {"kp", "-1", lm::SetResult::OutOfRange, "kp=1000.000"},
+      {"kp", "abc", lm::SetResult::BadValue, "kp=1000.000"},
+      {"kp", "1.0001", lm::SetResult::BadValue, "kp=1000.000"},
+      {"base_pwm", "255", lm::SetResult::Ok, "base_pwm=255"},
+      {"base_pwm", "256", lm::SetResult::OutOfRange, "base_pwm=255"},
+      {"base_pwm", "1.5", lm::SetResult::BadValue, "base_pwm=255"},
+      {"tick_ms", "9", lm::SetResult::OutOfRange, "tick_ms=50"},
+      {"tick_ms", "20", lm::SetResult::Ok, "tick_ms=20"},
+      {"temp_c", "-12.5", lm::SetResult::Ok, "temp_c=-12.5"},
+      {"temp_c", "86", lm::SetResult::OutOfRange, "temp_c=-12.5"},
+      {"controller", "onoff", lm::SetResult::Ok, "controller=onoff"},
+      {"controller", "pi", lm::SetResult::BadValue, "controller=onoff"},
+      {"controller", "pidx", lm::SetResult::BadValue, "controller=onoff"},
+      {"controller", "1", lm::SetResult::BadValue, "controller=onoff"},
+      {"line_mode", "weighted", lm::SetResult::Ok, "line_mode=weighted"},
+      {"recover_dir", "left", lm::SetResult::Ok, "recover_dir=left"},
+      {"recover_dir", "last", lm::SetResult::Ok, "recover_dir=last"},
+      {"th_r", "1024", lm::SetResult::OutOfRange, "th_r=475"},
+  };
+  lm::Settings s = lm::default_settings();
+  for (const auto& c : cases) {
+    EXPECT_EQ(lm::param_set_text(s, static_cast<uint8_t>(lm::param_find(c.name)), c.value), c.result)
+        << c.name << " " << c.value;
+    EXPECT_EQ(format(s, c.name), c.shown) << c.name << " " << c.value;
+  }
+}
+
+TEST(Params, SetReachesTheConfigField) {
+  lm::Settings s = lm::default_settings();
+  lm::param_set_text(s, static_cast<uint8_t>(lm::param_find("ki")), "22");
+  EXPECT_EQ(s.config.ki_milli, 22000);
+  lm::param_set_text(s, static_cast<uint8_t>(lm::param_find("search_ms")), "30000");
+  EXPECT_EQ(s.config.search_timeout_ms, 30000);
+  lm::param_set_text(s, static_cast<uint8_t>(lm::param_find("white_r")), "123");
+  EXPECT_EQ(s.cal.right.white, 123);
+  lm::param_set_text(s, static_cast<uint8_t>(lm::param_find("search_dir")), "right");
+  EXPECT_EQ(s.config.search_turn, lm::TurnDir::Right);
+}
+
+TEST(Params, RangeText) {
+  char buf[48];
+  lm::ParamInfo info;
+  lm::param_info(static_cast<uint8_t>(lm::param_find("controller")), &info);
+  lm::Text t(buf, sizeof buf);
+  lm::param_format_range(t, info);
+  EXPECT_STREQ(t.c_str(), "pid|onoff");
+  lm::param_info(static_cast<uint8_t>(lm::param_find("kd")), &info);
+  lm::Text u(buf, sizeof buf);
+  lm::param_format_range(u, info);
+  EXPECT_STREQ(u.c_str(), "0..100");
+}
+
+}  // namespace

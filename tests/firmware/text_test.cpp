@@ -1,0 +1,62 @@
+#include "text.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace {
+
+std::string fixed(int32_t v, uint8_t d) {
+  char buf[32];
+  lm::Text t(buf, sizeof buf);
+  t.put_fixed(v, d);
+  return t.c_str();
+}
+
+TEST(Text, FixedPointFormatting) {
+  EXPECT_EQ(fixed(4800, 3), "4.800");
+  EXPECT_EQ(fixed(-500, 3), "-0.500");
+  EXPECT_EQ(fixed(0, 3), "0.000");
+  EXPECT_EQ(fixed(200, 1), "20.0");
+  EXPECT_EQ(fixed(-5, 1), "-0.5");
+  EXPECT_EQ(fixed(42, 0), "42");
+  EXPECT_EQ(fixed(INT32_MIN, 0), "-2147483648");
+  EXPECT_EQ(fixed(1000000, 3), "1000.000");
+}
+
+TEST(Text, NeverOverrunsItsBuffer) {
+  char buf[8];
+  lm::Text t(buf, sizeof buf);
+  t.put("abcdefghijkl");
+  EXPECT_TRUE(t.overflowed());
+  EXPECT_EQ(std::string(t.c_str()), "abcdefg");
+  EXPECT_EQ(t.size(), 7);
+}
+
+TEST(Text, Hex) {
+  char buf[8];
+  lm::Text t(buf, sizeof buf);
+  t.put_hex16(0x1A2B);
+  EXPECT_EQ(std::string(t.c_str()), "1A2B");
+}
+
+TEST(Text, ParseFixedTable) {
+  struct Case { const char* s; uint8_t d; bool ok; int32_t v; };
+  const Case cases[] = {
+      {"4.8", 3, true, 4800},   {"5", 3, true, 5000},     {"-0.5", 3, true, -500},
+      {"+2.25", 3, true, 2250}, {".5", 3, true, 500},     {"1.", 3, true, 1000},
+      {"0.001", 3, true, 1},    {"20.5", 1, true, 205},   {"150", 0, true, 150},
+      {"", 3, false, 0},        {"-", 3, false, 0},       {".", 3, false, 0},
+      {"4.8x", 3, false, 0},    {"abc", 3, false, 0},     {"1.2345", 3, false, 0},
+      {"1.5", 0, false, 0},     {"1e3", 3, false, 0},     {"99999999999", 0, false, 0},
+      {"3000000", 3, false, 0}, {"1 2", 0, false, 0},     {"--1", 0, false, 0},
+  };
+  for (const auto& c : cases) {
+    int32_t v = -12345;
+    EXPECT_EQ(lm::parse_fixed(c.s, c.d, &v), c.ok) << '"' << c.s << '"';
+    if (c.ok) EXPECT_EQ(v, c.v) << '"' << c.s << '"';
+    else EXPECT_EQ(v, -12345) << "output untouched on failure";
+  }
+}
+
+}  // namespace

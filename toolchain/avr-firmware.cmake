@@ -1,0 +1,26 @@
+# MCU flags as an INTERFACE target and a helper that turns an executable into
+# .elf/.hex/.map plus a size report checked against budgets.
+
+add_library(lm_avr_mcu INTERFACE)
+target_compile_options(lm_avr_mcu INTERFACE
+  -mmcu=atmega328p -Os
+  -ffunction-sections -fdata-sections
+  $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>)
+target_compile_definitions(lm_avr_mcu INTERFACE F_CPU=16000000UL)
+target_link_options(lm_avr_mcu INTERFACE -mmcu=atmega328p -Wl,--gc-sections)
+
+# lm_avr_firmware(<target> FLASH_BUDGET <bytes> RAM_BUDGET <bytes>)
+# Writes bin/<target>.elf, .hex, .map and fails the build when text+data or
+# data+bss exceed the budgets (toolchain/check-size.sh prints the figures).
+function(lm_avr_firmware target)
+  cmake_parse_arguments(ARG "" "FLASH_BUDGET;RAM_BUDGET" "" ${ARGN})
+  set(bin ${CMAKE_BINARY_DIR}/bin)
+  set_target_properties(${target} PROPERTIES SUFFIX ".elf" RUNTIME_OUTPUT_DIRECTORY ${bin})
+  target_link_options(${target} PRIVATE -Wl,-Map=${bin}/${target}.map)
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND ${CMAKE_OBJCOPY} -O ihex -R .eeprom $<TARGET_FILE:${target}> ${bin}/${target}.hex
+    COMMAND ${CMAKE_SOURCE_DIR}/toolchain/check-size.sh $<TARGET_FILE:${target}>
+            ${ARG_FLASH_BUDGET} ${ARG_RAM_BUDGET}
+    BYPRODUCTS ${bin}/${target}.hex ${bin}/${target}.map
+    VERBATIM)
+endfunction()
