@@ -76,20 +76,30 @@ void put_sensor_cal(Text& t, const SensorCal& c) {
 void reply(bool ok, const char* flash_text) {
   char buf[App::kReplyRoom];
   Text t(buf, sizeof buf);
-  t.put_flash(ok ? LM_F("OK ") : LM_F("ERR ")).put_flash(flash_text).put('\n');
+  t.put_flash(ok ? LM_F("OK ") : LM_F("ERR ")).put_flash(flash_text).end_line();
   board::serial_write(t.c_str(), t.size());
 }
 
 void note(const char* flash_text) {
   char buf[App::kReplyRoom];
   Text t(buf, sizeof buf);
-  t.put_flash(flash_text).put('\n');
+  t.put_flash(flash_text).end_line();
   board::serial_write(t.c_str(), t.size());
 }
 
+// Writes the line; one that overflowed its buffer goes out truncated, never not at all.
 void send(Text& t) {
-  t.put('\n');
-  if (!t.overflowed()) board::serial_write(t.c_str(), t.size());
+  t.end_line();
+  board::serial_write(t.c_str(), t.size());
+}
+
+const char* cal_source_name(uint8_t source) {
+  switch (source) {
+    case 0: return LM_F("default");
+    case 1: return LM_F("eeprom");
+    case 2: return LM_F("measured");
+  }
+  return LM_F("manual");
 }
 
 }  // namespace
@@ -257,9 +267,9 @@ void App::cmd_status() {
   Text t(buf, sizeof buf);
   t.put_flash(LM_F("OK state=")).put_flash(state_flash_name(pilot_.fsm().state(), pilot_.running()));
   t.put_flash(LM_F(" t=")).put_u32(now_ms_);
-  t.put_flash(LM_F(" eeprom=")).put_flash(load_result_flash_name(last_load_));
-  t.put_flash(LM_F(" cal=")).put_u32(static_cast<uint8_t>(cal_source_));
-  t.put_flash(LM_F(" saving=")).put(saving_ ? '1' : '0');
+  t.put_flash(LM_F(" ee=")).put_flash(load_result_flash_name(last_load_));
+  t.put_flash(LM_F(" cal=")).put_flash(cal_source_name(static_cast<uint8_t>(cal_source_)));
+  t.put_flash(LM_F(" save=")).put(saving_ ? '1' : '0');
   t.put_flash(LM_F(" stream=")).put(streaming_ ? '1' : '0');
   t.put_flash(LM_F(" drops=")).put_u32(drops_);
   board::append_status(t);
@@ -319,7 +329,7 @@ void App::cmd_cal(const char* arg) {
     put_sensor_cal(t, settings_.cal.left);
     t.put_flash(LM_F(" r="));
     put_sensor_cal(t, settings_.cal.right);
-    t.put_flash(LM_F(" src=")).put_u32(static_cast<uint8_t>(cal_source_));
+    t.put_flash(LM_F(" src=")).put_flash(cal_source_name(static_cast<uint8_t>(cal_source_)));
     return send(t);
   }
   if (busy_reply()) return;

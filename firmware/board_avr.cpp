@@ -25,10 +25,10 @@ void apply_periods(uint16_t tick_ms, uint16_t ping_ms) {
 }
 
 void append_status(lm::Text& t) {
-  t.put_flash(LM_F(" stack_free=")).put_u32(hal::stack_unused());
+  t.put_flash(LM_F(" stack=")).put_u32(hal::stack_unused());
   t.put_flash(LM_F(" work_us=")).put_u32(lm::work_meter.last_us()).put('/').put_u32(lm::work_meter.max_us());
   t.put_flash(LM_F(" missed=")).put_u32(hal::ticks_missed());
-  t.put_flash(LM_F(" rx_overruns=")).put_u32(hal::uart_rx_overruns());
+  t.put_flash(LM_F(" rxov=")).put_u32(hal::uart_rx_overruns());
 }
 
 }  // namespace board

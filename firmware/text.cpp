@@ -70,6 +70,14 @@ Text& Text::put_hex16(uint16_t v) {
   return *this;
 }
 
+Text& Text::end_line() {
+  if (cap_ < 2) return *this;
+  if (len_ + 1 >= cap_) len_ = static_cast<uint8_t>(cap_ - 2);
+  buf_[len_++] = '\n';
+  buf_[len_] = '\0';
+  return *this;
+}
+
 bool parse_fixed(const char* s, uint8_t decimals, int32_t* out) {
   bool negative = false;
   if (*s == '-' || *s == '+') negative = *s++ == '-';

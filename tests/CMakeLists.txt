@@ -11,3 +11,4 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(firmware)
+add_subdirectory(sim)

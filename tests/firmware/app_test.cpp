@@ -168,7 +168,7 @@ TEST_F(AppTest, CalibrationVerifiedAndApplied) {
   tick(820, 790, 10);
   EXPECT_EQ(fake.tx, "OK cal verified l=120/820/470 r=130/790/460 (save to keep)\n");
   EXPECT_EQ(app.settings().cal.left.threshold, 470);
-  EXPECT_EQ(cmd("cal"), "OK cal l=120/820/470 r=130/790/460 src=2\n");
+  EXPECT_EQ(cmd("cal"), "OK cal l=120/820/470 r=130/790/460 src=measured\n");
 }
 
 TEST_F(AppTest, FailedCalibrationChangesNothing) {

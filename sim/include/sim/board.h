@@ -1,0 +1,62 @@
+// The simulated LineMaster board: the MCU with every part wired as on the
+// robot (IR sensors on A0/A1, HC-SR04 on D2/D3, L298N on D4-D7/D9/D10, USB
+// serial, busy LED on D13), plus helpers to talk to the firmware.
+//
+//   lmsim::Board b(elf);
+//   b.boot();
+//   b.command("set base_pwm 120");        // "OK base_pwm=120"
+//   b.ir.set_mv(2200, 700);
+//   b.run_ms(500);
+//   const auto& rows = b.telemetry();     // rows the firmware streamed
+#pragma once
+#include <stdint.h>
+
+#include <string>
+#include <vector>
+
+#include "sim/mcu.h"
+#include "sim/parts/busy_pin.h"
+#include "sim/parts/hcsr04.h"
+#include "sim/parts/ir_sensors.h"
+#include "sim/parts/l298n.h"
+#include "sim/parts/uart_link.h"
+#include "sim/telemetry_csv.h"
+
+namespace lmsim {
+
+struct TimedRow {
+  double t_s;  // simulated time the row arrived
+  TelemetryRow row;
+};
+
+class Board {
+ public:
+  explicit Board(const std::string& elf_path, Hcsr04::ResponseFn sonar = nullptr);
+
+  void run_ms(double ms) { mcu.run_for_us(static_cast<uint64_t>(ms * 1000)); }
+  // Runs until the firmware has printed its boot lines (throws after timeout).
+  void boot(double timeout_ms = 500);
+  // Sends a line and runs until a line starting "OK" or "ERR" arrives; returns
+  // it (throws SimError on timeout).
+  std::string command(const std::string& line, double timeout_ms = 3000);
+  // Runs until a line starting with prefix arrives after index `from`.
+  bool wait_for(const std::string& prefix, double timeout_ms, size_t from = 0, std::string* line = nullptr);
+  // `stream on` and wait for the header.
+  void start_streaming();
+
+  const std::vector<TimedRow>& telemetry() const { return rows_; }
+  void clear_telemetry() { rows_.clear(); }
+  const TelemetryRow* last_row() const { return rows_.empty() ? nullptr : &rows_.back().row; }
+
+  Mcu mcu;
+  IrSensors ir;
+  Hcsr04 sonar;
+  L298n bridge;
+  UartLink uart;
+  BusyPin busy;
+
+ private:
+  std::vector<TimedRow> rows_;
+};
+
+}  // namespace lmsim

@@ -1,0 +1,12 @@
+#include "sim/error.h"
+
+namespace lmsim {
+
+SimError file_error(const std::string& file, int line, int column, const std::string& message) {
+  std::string where = file;
+  if (line > 0) where += ":" + std::to_string(line);
+  if (column > 0) where += ":" + std::to_string(column);
+  return SimError(where + ": " + message);
+}
+
+}  // namespace lmsim

@@ -1,0 +1,244 @@
+// The real firmware ELF (build/avr/bin/linemaster.elf) on the simulated board:
+// the behaviours the paper and the firmware issue specify, in simulated time.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "sim/board.h"
+#include "sim/parts/ir_sensors.h"
+
+namespace {
+
+constexpr uint16_t kWhiteMv = 700;   // ~143 counts, the default calibration's white is 150
+constexpr uint16_t kBlackMv = 3900;  // ~797 counts, black 800
+constexpr uint16_t kEdgeMv = 1700;   // ~347 counts: a sensor over the line's edge
+
+struct Change {
+  double t_ms;
+  lmsim::WheelCommand cmd;
+};
+
+class FirmwareTest : public ::testing::Test {
+ protected:
+  FirmwareTest() : board(LM_FIRMWARE_ELF, [this] { return echo; }) {
+    board.bridge.on_change([this](uint64_t cycle, const lmsim::WheelCommand& c) {
+      changes.push_back({static_cast<double>(cycle) / 16000.0, c});
+    });
+    board.boot();
+  }
+
+  void set_distance(double cm) {
+    echo.kind = lmsim::Hcsr04::Response::Kind::Distance;
+    echo.value = cm;
+  }
+  void no_echo() { echo.kind = lmsim::Hcsr04::Response::Kind::NoEcho; }
+  std::string state() const { return board.last_row() ? board.last_row()->state : "?"; }
+  double now_ms() const { return board.mcu.time_s() * 1000; }
+
+  // Time of the first change at or after t0 matching pred.
+  template <class Pred>
+  double first_change(double t0, Pred pred) const {
+    for (const auto& c : changes)
+      if (c.t_ms >= t0 && pred(c.cmd)) return c.t_ms;
+    return -1;
+  }
+
+  lmsim::Hcsr04::Response echo;
+  lmsim::Board board;
+  std::vector<Change> changes;
+};
+
+TEST_F(FirmwareTest, BootsIdleWithMotorsOff) {
+  EXPECT_EQ(board.uart.find("# LineMaster").size(), 1u);
+  EXPECT_EQ(board.uart.find("# eeprom: empty, using built-in defaults").size(), 1u);
+  board.run_ms(500);
+  EXPECT_EQ(board.bridge.command(), lmsim::WheelCommand{});
+}
+
+TEST_F(FirmwareTest, SteersTowardTheSideThatSeesBlack) {
+  board.start_streaming();
+  board.ir.set_mv(kBlackMv, kWhiteMv);  // line under the left sensor
+  EXPECT_EQ(board.command("go"), "OK go");
+  board.run_ms(300);
+  lmsim::WheelCommand c = board.bridge.command();
+  EXPECT_GT(c.left, 0);
+  EXPECT_GT(c.right, c.left) << "left black: the left wheel must slow to turn left";
+  board.ir.set_mv(kWhiteMv, kBlackMv);
+  board.run_ms(300);
+  c = board.bridge.command();
+  EXPECT_GT(c.left, c.right) << "right black: turn right";
+  EXPECT_EQ(state(), "FOLLOW");
+}
+
+// Paper: 3 samples < 20 cm -> DETECT, 2 more -> AVOID: stop 1 s, reverse
+// 0.5 s, turn left 1 s, forward 10 cm; each duration within one tick.
+TEST_F(FirmwareTest, PaperObstacleSequenceAndDurations) {
+  EXPECT_EQ(board.command("set return_ms 0"), "OK return_ms=0");
+  EXPECT_EQ(board.command("set pass_ms 0"), "OK pass_ms=0");
+  board.start_streaming();
+  board.ir.set_mv(kEdgeMv, kWhiteMv);
+  board.command("go");
+  board.run_ms(500);
+  const double t_obstacle = now_ms();
+  set_distance(15);
+  board.run_ms(6000);
+
+  // States in order, from the telemetry.
+  std::vector<std::string> states;
+  for (const auto& r : board.telemetry())
+    if (states.empty() || states.back() != r.row.state) states.push_back(r.row.state);
+  const std::vector<std::string> expected = {"IDLE", "FOLLOW", "DETECT", "AVOID"};
+  ASSERT_GE(states.size(), expected.size());
+  EXPECT_TRUE(std::equal(expected.begin(), expected.end(), states.begin()));
+
+  const double tick = 50;
+  const double brake = first_change(t_obstacle, [](const lmsim::WheelCommand& c) { return c.brake_left && c.brake_right; });
+  const double reverse = first_change(brake, [](const lmsim::WheelCommand& c) { return c.left < 0 && c.right < 0; });
+  const double turn = first_change(reverse, [](const lmsim::WheelCommand& c) { return c.left < 0 && c.right > 0; });
+  const double forward = first_change(turn, [](const lmsim::WheelCommand& c) { return c.left > 0 && c.right > 0; });
+  ASSERT_GT(brake, 0);
+  EXPECT_LE(brake - t_obstacle, 5 * tick + tick + 5) << "5 samples at 20 Hz, plus the phase of the first ping";
+  EXPECT_NEAR(reverse - brake, 1000, tick);
+  EXPECT_NEAR(turn - reverse, 500, tick);
+  EXPECT_NEAR(forward - turn, 1000, tick);
+  EXPECT_EQ(board.bridge.command().left, board.bridge.command().right);
+  EXPECT_EQ(board.bridge.command().left, 100);  // avoid_pwm
+}
+
+TEST_F(FirmwareTest, ObstacleGoneDuringDetectReturnsToFollow) {
+  board.start_streaming();
+  board.ir.set_mv(kEdgeMv, kWhiteMv);
+  board.command("go");
+  board.run_ms(300);
+  set_distance(15);
+  // Wait for DETECT, then take the obstacle away.
+  for (int i = 0; i < 40 && state() != "DETECT"; ++i) board.run_ms(10);
+  ASSERT_EQ(state(), "DETECT");
+  set_distance(80);
+  board.run_ms(300);
+  EXPECT_EQ(state(), "FOLLOW");
+  bool avoided = false;
+  for (const auto& r : board.telemetry()) avoided = avoided || r.row.state == "AVOID";
+  EXPECT_FALSE(avoided);
+}
+
+TEST_F(FirmwareTest, LineLostForMoreThanTenSamplesSearchesAtPwm100) {
+  board.start_streaming();
+  board.ir.set_mv(kBlackMv, kWhiteMv);  // the line under the left sensor...
+  board.command("go");
+  board.run_ms(200);
+  const size_t from = board.telemetry().size();
+  board.ir.set_mv(kWhiteMv, kWhiteMv);  // ...slips out: lost
+  board.run_ms(1000);
+  int lost_rows = 0;
+  std::string entered;
+  for (size_t i = from; i < board.telemetry().size() && entered.empty(); ++i) {
+    const auto& r = board.telemetry()[i].row;
+    if (r.state == "SEARCH") entered = r.state;
+    else ++lost_rows;
+  }
+  EXPECT_EQ(entered, "SEARCH");
+  EXPECT_GE(lost_rows, 10);
+  EXPECT_LE(lost_rows, 12);
+  const lmsim::WheelCommand c = board.bridge.command();
+  EXPECT_EQ(std::abs(c.left), 100);
+  EXPECT_EQ(c.left, -c.right);
+  EXPECT_LT(c.left, 0) << "spins toward the side the line was last seen (left)";
+}
+
+TEST_F(FirmwareTest, CalibrationOverSerialSurvivesAReset) {
+  board.ir.set_mv(600, 650);
+  EXPECT_EQ(board.command("cal white"), "OK cal white l=122 sd=0.0 r=132 sd=0.0");
+  board.ir.set_mv(4000, 3800);
+  EXPECT_EQ(board.command("cal black"), "OK cal verified l=122/818/470 r=132/777/454 (save to keep)");
+  const std::string saved = board.command("save");
+  EXPECT_EQ(saved.rfind("OK saved", 0), 0u) << saved;
+  const size_t from = board.uart.lines().size();
+  board.mcu.external_reset();
+  ASSERT_TRUE(board.wait_for("# eeprom: ok, settings loaded", 500, from));
+  EXPECT_EQ(board.uart.find("# LineMaster 0.1.0 reset=EXTRF", from).size(), 1u);
+  EXPECT_EQ(board.command("cal"), "OK cal l=122/818/470 r=132/777/454 src=eeprom");
+}
+
+TEST_F(FirmwareTest, CorruptedEepromFallsBackToDefaultsWithAMessage) {
+  board.command("set base_pwm 99");
+  board.command("save");
+  std::vector<uint8_t> ee = board.mcu.eeprom();
+  ee[12] ^= 0x20;
+  board.mcu.set_eeprom(ee);
+  const size_t from = board.uart.lines().size();
+  board.mcu.external_reset();
+  ASSERT_TRUE(board.wait_for("# eeprom: bad-crc, using built-in defaults", 500, from));
+  EXPECT_EQ(board.command("get base_pwm"), "OK base_pwm=150");
+}
+
+TEST_F(FirmwareTest, HangEndsInWatchdogResetWithMotorsOff) {
+  board.ir.set_mv(kEdgeMv, kWhiteMv);
+  board.command("go");
+  board.run_ms(200);
+  ASSERT_GT(board.bridge.command().left, 0);
+  const size_t from = board.uart.lines().size();
+  const double t_hang = now_ms();
+  EXPECT_EQ(board.command("test hang"), "OK hang: the watchdog resets in 250 ms");
+  ASSERT_TRUE(board.wait_for("# LineMaster 0.1.0 reset=WDRF", 1000, from));
+  EXPECT_EQ(board.mcu.resets(), 1);
+  EXPECT_EQ(board.bridge.command(), lmsim::WheelCommand{});
+  const double t_off = first_change(t_hang, [](const lmsim::WheelCommand& c) { return c == lmsim::WheelCommand{}; });
+  EXPECT_GT(t_off - t_hang, 200);
+  EXPECT_LT(t_off - t_hang, 350);
+  board.run_ms(500);
+  EXPECT_EQ(board.bridge.command(), lmsim::WheelCommand{}) << "after a reset the motors stay off until 'go'";
+}
+
+TEST_F(FirmwareTest, MalformedSerialInputGetsErrAndChangesNothing) {
+  const size_t start = board.uart.lines().size();
+  board.uart.send("params");
+  board.run_ms(300);
+  const auto before = board.uart.find("# ", start);
+  const std::vector<std::string> bad = {"set kp banana", "set kp 99999", "set nothing 1", "fly away",
+                                        std::string(120, 'z'), "set tick_ms 5", "get", "cal purple"};
+  for (const auto& line : bad) {
+    const std::string reply = board.command(line);
+    EXPECT_EQ(reply.rfind("ERR", 0), 0u) << line << " -> " << reply;
+  }
+  board.uart.send_raw(std::string("\x01\x02\xff\xfe garbage\r\n", 13));
+  board.run_ms(100);
+  EXPECT_FALSE(board.uart.find("ERR bad byte").empty());
+  const size_t from = board.uart.lines().size();
+  board.uart.send("params");
+  board.run_ms(300);
+  EXPECT_EQ(board.uart.find("# ", from), before);
+  EXPECT_EQ(board.command("status").rfind("OK state=IDLE", 0), 0u);
+}
+
+TEST_F(FirmwareTest, NoEchoAndStuckEchoNeverStopLineFollowing) {
+  board.start_streaming();
+  board.ir.set_mv(kEdgeMv, kWhiteMv);
+  board.command("go");
+  no_echo();
+  board.run_ms(1500);
+  board.sonar.set_stuck(true);
+  board.run_ms(1500);
+  board.sonar.set_stuck(false);
+  board.sonar.set_fault(lmsim::Hcsr04::Fault::NeverAnswers);
+  board.run_ms(1500);
+  int rows = 0;
+  bool saw_stuck = false, saw_noresp = false;
+  for (const auto& r : board.telemetry()) {
+    if (r.row.state == "IDLE") continue;
+    ++rows;
+    EXPECT_EQ(r.row.state, "FOLLOW");
+    EXPECT_EQ(r.row.dir, "FF");
+    for (const auto& e : r.row.echoes) {
+      saw_stuck = saw_stuck || e.kind == lmsim::EchoField::Kind::Stuck;
+      saw_noresp = saw_noresp || e.kind == lmsim::EchoField::Kind::NoResponse;
+    }
+  }
+  EXPECT_GT(rows, 80);
+  EXPECT_TRUE(saw_stuck) << "a stuck ECHO line is reported";
+  EXPECT_TRUE(saw_noresp) << "a silent module is reported";
+  EXPECT_GT(board.bridge.command().left, 0);
+}
+
+}  // namespace
