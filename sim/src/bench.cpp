@@ -1,0 +1,160 @@
+#include "sim/bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "sim/board.h"
+#include "sim/elf_symbols.h"
+#include "sim/error.h"
+
+namespace lmsim {
+namespace {
+
+constexpr uint16_t kWhiteMv = 700;
+constexpr uint16_t kEdgeMv = 1700;
+constexpr uint8_t kStackPaint = 0xC5;  // hal/system.h
+
+double wall_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+BenchReport run_bench(const BenchOptions& opt) {
+  BenchReport r;
+  Hcsr04::Response echo;
+  echo.kind = Hcsr04::Response::Kind::Distance;
+  echo.value = 150;
+  Board b(opt.elf, [&echo] { return echo; });
+  double brake_at = -1;
+  b.bridge.on_change([&](uint64_t cycle, const WheelCommand& c) {
+    if (brake_at < 0 && c.brake_left && c.brake_right) brake_at = static_cast<double>(cycle) / 16000.0;
+  });
+  b.boot();
+  b.command("set ping_ms " + std::to_string(opt.ping_ms));
+  r.ping_ms = opt.ping_ms;
+  r.tick_ms = 50;
+  b.ir.set_mv(kEdgeMv, kWhiteMv);
+  b.command("go");
+  b.run_ms(500);
+
+  // Work per tick and speed, telemetry off.
+  b.busy.reset_stats();
+  const uint64_t c0 = b.mcu.cycle(), s0 = b.mcu.sleep_cycles();
+  const double w0 = wall_s();
+  b.run_ms(opt.seconds * 1000);
+  const double wall = wall_s() - w0;
+  r.realtime_factor = wall > 0 ? opt.seconds / wall : 0;
+  const WorkStats quiet = b.busy.stats();
+  r.ticks = quiet.ticks;
+  r.work_mean_cycles = quiet.mean_cycles();
+  r.work_max_cycles = static_cast<double>(quiet.max_cycles);
+  r.awake_pct = 100.0 * (1.0 - static_cast<double>(b.mcu.sleep_cycles() - s0) / (b.mcu.cycle() - c0));
+  const double tick_cycles = r.tick_ms * 16000.0;
+  r.load_mean_pct = 100.0 * r.work_mean_cycles / tick_cycles;
+  r.load_max_pct = 100.0 * r.work_max_cycles / tick_cycles;
+
+  // The same with telemetry streaming.
+  b.start_streaming();
+  b.run_ms(300);
+  b.busy.reset_stats();
+  const uint64_t c1 = b.mcu.cycle(), s1 = b.mcu.sleep_cycles();
+  b.run_ms(std::max(2.0, opt.seconds / 2) * 1000);
+  const WorkStats loud = b.busy.stats();
+  r.stream_mean_cycles = loud.mean_cycles();
+  r.stream_max_cycles = static_cast<double>(loud.max_cycles);
+  r.stream_load_max_pct = 100.0 * r.stream_max_cycles / tick_cycles;
+  r.stream_awake_pct = 100.0 * (1.0 - static_cast<double>(b.mcu.sleep_cycles() - s1) / (b.mcu.cycle() - c1));
+  b.uart.send("stream off");
+  b.run_ms(200);
+
+  // Obstacle latency at phases spread over one ping period.
+  std::vector<double> lat;
+  for (int i = 0; i < opt.latency_trials; ++i) {
+    echo.value = 150;
+    b.command("stop");
+    b.command("go");
+    b.run_ms(400 + static_cast<double>(opt.ping_ms) * i / opt.latency_trials);
+    brake_at = -1;
+    const double t_appear = b.mcu.time_s() * 1000;
+    echo.value = 15;
+    for (int k = 0; k < 2000 && brake_at < 0; ++k) b.run_ms(1);
+    if (brake_at < 0) throw SimError("bench: the firmware never braked for an obstacle at 15 cm");
+    lat.push_back(brake_at - t_appear);
+  }
+  echo.value = 150;
+  b.command("stop");
+  r.latency_trials = opt.latency_trials;
+  double sum = 0;
+  for (double v : lat) sum += v;
+  r.latency_mean_ms = sum / lat.size();
+  r.latency_min_ms = *std::min_element(lat.begin(), lat.end());
+  r.latency_max_ms = *std::max_element(lat.begin(), lat.end());
+  // Floor: the 5th near sample's ping starts 4 periods after the first at best,
+  // its echo takes the module's delay plus the round trip, and the ADC burst
+  // (~1 ms) precedes the tick's motor write.
+  const double echo_ms = (Hcsr04::kEchoDelayUs + 2 * 0.15 / Hcsr04::speed_of_sound_m_s(20) * 1e6) / 1000.0;
+  r.latency_floor_ms = (r.samples_to_avoid - 1) * opt.ping_ms + echo_ms + 1.1;
+
+  // Memory: painted SRAM from the end of .bss up to the deepest stack use.
+  r.firmware_status = b.command("status");
+  const std::optional<uint32_t> heap = elf_symbol(opt.elf, "__heap_start");
+  if (heap) {
+    const uint32_t start = *heap & 0xFFFF;  // data-space address (the ELF adds 0x800000)
+    uint32_t unused = 0;
+    for (uint32_t a = start; a <= b.mcu.ram_end() && b.mcu.sram(static_cast<uint16_t>(a)) == kStackPaint; ++a) ++unused;
+    r.static_ram_bytes = start - 0x100;
+    r.stack_used_bytes = (b.mcu.ram_end() + 1 - start) - unused;
+    r.free_ram_bytes = unused;
+  }
+  return r;
+}
+
+void print_bench_table(std::ostream& out, const BenchReport& r) {
+  char buf[256];
+  auto row = [&](const char* name, const std::string& value) {
+    std::snprintf(buf, sizeof buf, "  %-44s %s\n", name, value.c_str());
+    out << buf;
+  };
+  auto fmt = [&](const char* f, double a, double b = 0, double c = 0) {
+    std::snprintf(buf, sizeof buf, f, a, b, c);
+    return std::string(buf);
+  };
+  out << "LineMaster firmware bench (tick " << r.tick_ms << " ms, ping " << r.ping_ms << " ms)\n";
+  row("work per tick, mean / worst [cycles]", fmt("%.0f / %.0f", r.work_mean_cycles, r.work_max_cycles) +
+                                                   fmt("  (%.2f %% / %.2f %% of the tick)", r.load_mean_pct, r.load_max_pct));
+  row("  with telemetry streaming [cycles]", fmt("%.0f / %.0f", r.stream_mean_cycles, r.stream_max_cycles) +
+                                                 fmt("  (worst %.2f %% of the tick)", r.stream_load_max_pct));
+  row("CPU awake, ISRs included [%]", fmt("%.2f (streaming %.2f)", r.awake_pct, r.stream_awake_pct));
+  row("obstacle at 15 cm -> brake, mean [ms]", fmt("%.1f  (min %.1f, max %.1f", r.latency_mean_ms, r.latency_min_ms,
+                                                  r.latency_max_ms) + fmt(", %.0f trials)", r.latency_trials));
+  row("  floor: (5-1) x ping + echo + ADC [ms]", fmt("%.1f", r.latency_floor_ms));
+  row("simulation speed [x real time]", fmt("%.1f", r.realtime_factor));
+  row("static RAM (.data + .bss) [bytes]", std::to_string(r.static_ram_bytes));
+  row("stack high-water mark [bytes]", std::to_string(r.stack_used_bytes));
+  row("free RAM never touched [bytes]", std::to_string(r.free_ram_bytes));
+  row("firmware's status", r.firmware_status);
+}
+
+std::string bench_json(const BenchReport& r) {
+  nlohmann::json j = {
+      {"tick_ms", r.tick_ms},
+      {"ping_ms", r.ping_ms},
+      {"ticks", r.ticks},
+      {"work_cycles", {{"mean", r.work_mean_cycles}, {"max", r.work_max_cycles}}},
+      {"work_cycles_streaming", {{"mean", r.stream_mean_cycles}, {"max", r.stream_max_cycles}}},
+      {"load_pct", {{"mean", r.load_mean_pct}, {"max", r.load_max_pct}, {"max_streaming", r.stream_load_max_pct}}},
+      {"awake_pct", {{"quiet", r.awake_pct}, {"streaming", r.stream_awake_pct}}},
+      {"obstacle_latency_ms",
+       {{"mean", r.latency_mean_ms}, {"min", r.latency_min_ms}, {"max", r.latency_max_ms}, {"floor", r.latency_floor_ms},
+        {"trials", r.latency_trials}}},
+      {"realtime_factor", r.realtime_factor},
+      {"ram_bytes", {{"static", r.static_ram_bytes}, {"stack_used", r.stack_used_bytes}, {"free", r.free_ram_bytes}}},
+      {"firmware_status", r.firmware_status},
+  };
+  return j.dump();
+}
+
+}  // namespace lmsim

@@ -1,0 +1,224 @@
+#include "sim/replay.h"
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "sim/board.h"
+#include "sim/error.h"
+#include "sim/parts/ir_sensors.h"
+#include "sim/vcd.h"
+
+namespace lmsim {
+namespace {
+
+std::string bridge_side(int duty, bool brake) { return brake ? "B" : std::to_string(duty); }
+
+// Ticks from the rows the board collected since `from`, on the replay clock.
+std::vector<ReplayTick> collect_ticks(const Board& b, size_t from, double t0_ms,
+                                      const std::vector<std::pair<double, WheelCommand>>& bridge_log) {
+  std::vector<ReplayTick> out;
+  const auto& rows = b.telemetry();
+  for (size_t i = from; i < rows.size(); ++i) {
+    ReplayTick t;
+    t.row = rows[i].row;
+    t.t_ms = rows[i].row.t_ms - t0_ms;
+    // The bridge as it stood when the row was printed (after the tick's motor write).
+    WheelCommand c{};
+    for (const auto& e : bridge_log) {
+      if (e.first > rows[i].t_s) break;
+      c = e.second;
+    }
+    t.bridge = c;
+    out.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_replay_csv(std::ostream& out, const std::vector<ReplayTick>& ticks) {
+  out << "t_ms,state,pwm_l,pwm_r,dir,bridge_l,bridge_r,raw_l,raw_r,filt_l,filt_r,echo_us,dist_mm,seen,err,u,fw_ms\n";
+  for (const auto& t : ticks) {
+    const TelemetryRow& r = t.row;
+    std::string echoes;
+    for (size_t i = 0; i < r.echoes.size(); ++i) {
+      if (i) echoes += ';';
+      const EchoField& e = r.echoes[i];
+      switch (e.kind) {
+        case EchoField::Kind::Width: echoes += std::to_string(e.width_us); break;
+        case EchoField::Kind::NoEcho: echoes += "none"; break;
+        case EchoField::Kind::NoResponse: echoes += "noresp"; break;
+        case EchoField::Kind::Stuck: echoes += "stuck"; break;
+      }
+    }
+    if (echoes.empty()) echoes = "-";
+    out << std::lround(t.t_ms) << ',' << r.state << ',' << r.pwm_l << ',' << r.pwm_r << ',' << r.dir << ','
+        << bridge_side(t.bridge.left, t.bridge.brake_left) << ',' << bridge_side(t.bridge.right, t.bridge.brake_right)
+        << ',' << r.raw_l << ',' << r.raw_r << ',' << r.filt_l << ',' << r.filt_r << ',' << echoes << ',' << r.dist
+        << ',' << (r.seen ? 1 : 0) << ',' << r.err << ',' << r.u << ',' << r.t_ms << '\n';
+  }
+}
+
+void write_serial_log(std::ostream& out, const std::vector<SerialLine>& lines) {
+  for (const auto& l : lines) out << l.text << '\n';
+}
+
+ReplayResult replay_waveform(const Waveform& w, const ReplayOptions& opt) {
+  const WaveformRow* current = &w.rows.front();
+  Board b(opt.elf, [&current] {
+    Hcsr04::Response r;
+    switch (current->echo) {
+      case WaveformRow::Echo::Distance:
+        r.kind = Hcsr04::Response::Kind::Distance;
+        r.value = current->distance_cm;
+        break;
+      case WaveformRow::Echo::None: r.kind = Hcsr04::Response::Kind::NoEcho; break;
+      case WaveformRow::Echo::Silent: r.kind = Hcsr04::Response::Kind::NeverAnswers; break;
+      case WaveformRow::Echo::Stuck: r.kind = Hcsr04::Response::Kind::StuckHigh; break;
+    }
+    return r;
+  });
+  std::vector<std::pair<double, WheelCommand>> bridge_log;
+  b.bridge.on_change([&](uint64_t cycle, const WheelCommand& c) {
+    bridge_log.push_back({static_cast<double>(cycle) / Mcu::kFrequencyHz, c});
+  });
+  std::unique_ptr<VcdRecorder> vcd;
+  if (!opt.vcd_path.empty()) vcd = std::make_unique<VcdRecorder>(b.mcu, opt.vcd_path);
+
+  auto apply = [&](const WaveformRow& r) {
+    current = &r;
+    b.ir.set_mv(static_cast<uint16_t>(std::lround(r.ir_left_mv)), static_cast<uint16_t>(std::lround(r.ir_right_mv)));
+    b.sonar.set_stuck(r.echo == WaveformRow::Echo::Stuck);
+  };
+  apply(w.rows.front());
+  b.boot();
+  b.start_streaming();
+  const size_t first_row = b.telemetry().size();
+  const double t0_ms = b.mcu.time_s() * 1000.0;
+  if (opt.go) b.uart.send("go");
+  for (const WaveformRow& r : w.rows) {
+    b.mcu.run_until(static_cast<uint64_t>((t0_ms + r.t_ms) * 16000.0));
+    apply(r);
+    if (!r.serial.empty()) b.uart.send(r.serial);
+  }
+  b.mcu.run_until(static_cast<uint64_t>((t0_ms + w.end_ms() + opt.tail_ms) * 16000.0));
+  ReplayResult out;
+  out.ticks = collect_ticks(b, first_row, t0_ms, bridge_log);
+  out.serial = b.uart.lines();
+  return out;
+}
+
+TraceReplay replay_trace(const TelemetryLog& log, const std::string& name, const ReplayOptions& opt) {
+  TraceReplay tr;
+  if (log.rows.empty()) throw SimError(name + ": the trace has a header but no telemetry rows");
+  const uint32_t period = log.params.count("tick_ms") ? static_cast<uint32_t>(std::stoul(log.params.at("tick_ms"))) : 50;
+  const bool burst = !log.params.count("samples") || log.params.at("samples") != "1";
+
+  // Recorded row k is fed to simulated tick j_k = (R_k - R_0) / P + 2 after the
+  // first observed tick F0 (tick F0 + P pings for row 0, F0 + 2P samples it).
+  double f0_ms = 0;
+  std::vector<uint32_t> tick_of(log.rows.size());
+  for (size_t k = 0; k < log.rows.size(); ++k) tick_of[k] = (log.rows[k].t_ms - log.rows[0].t_ms) / period + 2;
+  bool armed = false;
+  uint64_t ping_tick = UINT64_MAX;  // for counting pings within one tick interval
+  int ping_index = 0;
+  size_t echo_row = 0;
+
+  Board* board = nullptr;
+  auto response = [&]() {
+    Hcsr04::Response r;  // before the replay starts: no echo
+    if (!armed || !board) return r;
+    const double t_ms = board->mcu.time_s() * 1000.0;
+    const uint64_t j = static_cast<uint64_t>(std::floor((t_ms - f0_ms) / period));  // ping started in tick j
+    if (j != ping_tick) {
+      ping_tick = j;
+      ping_index = 0;
+    }
+    // Its echo is reported by the row sampled at tick j + 1.
+    while (echo_row + 1 < log.rows.size() && tick_of[echo_row] < j + 1) ++echo_row;
+    if (tick_of[echo_row] != j + 1) return r;
+    const auto& echoes = log.rows[echo_row].echoes;
+    if (ping_index >= static_cast<int>(echoes.size())) {
+      r.kind = Hcsr04::Response::Kind::NeverAnswers;
+      return r;
+    }
+    const EchoField& e = echoes[ping_index++];
+    switch (e.kind) {
+      case EchoField::Kind::Width:
+        r.kind = Hcsr04::Response::Kind::WidthUs;
+        r.value = e.width_us;
+        break;
+      case EchoField::Kind::NoEcho: r.kind = Hcsr04::Response::Kind::NoEcho; break;
+      case EchoField::Kind::NoResponse: r.kind = Hcsr04::Response::Kind::NeverAnswers; break;
+      case EchoField::Kind::Stuck: r.kind = Hcsr04::Response::Kind::StuckHigh; break;
+    }
+    return r;
+  };
+  Board b(opt.elf, response);
+  board = &b;
+  std::vector<std::pair<double, WheelCommand>> bridge_log;
+  b.bridge.on_change([&](uint64_t cycle, const WheelCommand& c) {
+    bridge_log.push_back({static_cast<double>(cycle) / Mcu::kFrequencyHz, c});
+  });
+  std::unique_ptr<VcdRecorder> vcd;
+  if (!opt.vcd_path.empty()) vcd = std::make_unique<VcdRecorder>(b.mcu, opt.vcd_path);
+  b.boot();
+
+  for (const std::string& key : log.param_order) {
+    const std::string reply = b.command("set " + key + " " + log.params.at(key));
+    if (reply.rfind("OK", 0) != 0) tr.warnings.push_back("parameter " + key + "=" + log.params.at(key) + ": " + reply);
+  }
+  b.start_streaming();
+  const size_t first = b.telemetry().size();
+  while (b.telemetry().size() == first) b.run_ms(1);
+  f0_ms = b.telemetry()[first].row.t_ms;
+  armed = true;
+
+  auto feed = [&](const TelemetryRow& r) {
+    const uint16_t l = burst ? r.filt_l : r.raw_l;
+    const uint16_t rr = burst ? r.filt_r : r.raw_r;
+    b.ir.set_mv(adc_count_to_mv(l), adc_count_to_mv(rr));
+  };
+  bool running = false;
+  for (size_t k = 0; k < log.rows.size(); ++k) {
+    const double switch_ms = f0_ms + (tick_of[k] - 0.5) * period;
+    b.mcu.run_until(static_cast<uint64_t>(switch_ms * 16000.0));
+    feed(log.rows[k]);
+    const bool rec_running = log.rows[k].state != "IDLE";
+    if (rec_running && !running) b.uart.send("go");
+    if (!rec_running && running) b.uart.send("stop");
+    running = rec_running;
+  }
+  b.mcu.run_until(static_cast<uint64_t>((f0_ms + (tick_of.back() + 1.5) * period) * 16000.0));
+
+  tr.result.ticks = collect_ticks(b, first, f0_ms, bridge_log);
+  tr.result.serial = b.uart.lines();
+  // Compare decisions tick by tick.
+  std::map<uint32_t, const TelemetryRow*> sim_by_ms;
+  for (const auto& t : tr.result.ticks) sim_by_ms[t.row.t_ms] = &t.row;
+  for (size_t k = 0; k < log.rows.size(); ++k) {
+    const TelemetryRow& rec = log.rows[k];
+    const uint32_t fw_ms = static_cast<uint32_t>(f0_ms) + tick_of[k] * period;
+    ++tr.compared;
+    auto it = sim_by_ms.find(fw_ms);
+    auto diverge = [&](const std::string& field, const std::string& a, const std::string& s) {
+      tr.divergences.push_back(Divergence{k, log.row_lines[k], rec.t_ms, field, a, s});
+    };
+    if (it == sim_by_ms.end()) {
+      diverge("missing", "row", "no telemetry for this tick");
+      continue;
+    }
+    const TelemetryRow& sim = *it->second;
+    const size_t before = tr.divergences.size();
+    if (sim.state != rec.state) diverge("state", rec.state, sim.state);
+    if (sim.pwm_l != rec.pwm_l) diverge("pwm_l", std::to_string(rec.pwm_l), std::to_string(sim.pwm_l));
+    if (sim.pwm_r != rec.pwm_r) diverge("pwm_r", std::to_string(rec.pwm_r), std::to_string(sim.pwm_r));
+    if (sim.dir != rec.dir) diverge("dir", rec.dir, sim.dir);
+    if (tr.divergences.size() == before) ++tr.matching;
+  }
+  return tr;
+}
+
+}  // namespace lmsim

@@ -1,0 +1,37 @@
+#include "commands.h"
+
+#include <unistd.h>
+
+#include <climits>
+#include <cstdlib>
+
+namespace lmsim::cli {
+
+std::string default_elf() {
+  if (const char* env = std::getenv("LMSIM_ELF")) return env;
+  // build/host/bin/lmsim -> build/avr/bin/linemaster.elf, wherever the tree is
+  char self[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n > 0) {
+    self[n] = '\0';
+    std::string p(self);
+    const size_t cut = p.rfind("/host/bin/");
+    if (cut != std::string::npos) return p.substr(0, cut) + "/avr/bin/linemaster.elf";
+  }
+  return "build/avr/bin/linemaster.elf";
+}
+
+void add_elf_option(CLI::App* sub, std::string* elf) {
+  *elf = default_elf();
+  sub->add_option("--elf", *elf, "firmware ELF to run (default: the AVR build's, or $LMSIM_ELF)");
+}
+
+std::vector<Command> all_commands(CLI::App& app) {
+  std::vector<Command> c;
+  c.push_back(add_replay(app));
+  c.push_back(add_bench(app));
+  c.push_back(add_board(app));
+  return c;
+}
+
+}  // namespace lmsim::cli

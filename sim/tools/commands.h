@@ -1,0 +1,27 @@
+// Subcommands of lmsim: each file tools/cmd_<name>.cpp defines one add_<name>()
+// that declares its options on the CLI11 app and returns how to run it.
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace lmsim::cli {
+
+struct Command {
+  CLI::App* sub;
+  std::function<int()> run;
+};
+
+// The firmware ELF every command runs; default: the AVR build tree's.
+std::string default_elf();
+void add_elf_option(CLI::App* sub, std::string* elf);
+
+Command add_replay(CLI::App& app);      // cmd_replay.cpp
+Command add_bench(CLI::App& app);       // cmd_bench.cpp
+Command add_board(CLI::App& app);       // cmd_board.cpp
+
+std::vector<Command> all_commands(CLI::App& app);
+
+}  // namespace lmsim::cli
