@@ -28,14 +28,32 @@ Text& Text::put_flash(const char* s) {
   return *this;
 }
 
+// Digits by repeated subtraction of powers of ten, in 16 bits when the value
+// fits: the AVR has no divider, and dividing by 10 in 32 bits costs ~600
+// cycles per digit (the telemetry row alone took ~1.5 ms that way).
+static const uint16_t kPowersOfTen[] LM_FLASH = {10000, 1000, 100, 10, 1};
+
 Text& Text::put_u32(uint32_t v) {
-  char digits[10];
-  uint8_t n = 0;
-  do {
-    digits[n++] = static_cast<char>('0' + v % 10);
-    v /= 10;
-  } while (v != 0);
-  while (n > 0) put(digits[--n]);
+  uint8_t first = 0;  // index of the first power to print; 1 = exactly four digits
+  if (v > 0xFFFF) {   // rare (times, large values): the digits above 10^4, then four more
+    put_u32(v / 10000UL);
+    v %= 10000UL;
+    first = 1;
+  }
+  uint16_t w = static_cast<uint16_t>(v);
+  bool started = first != 0;
+  for (uint8_t i = first; i < 5; ++i) {
+    const uint16_t p = lm_flash_u16(&kPowersOfTen[i]);
+    char d = '0';
+    while (w >= p) {
+      w = static_cast<uint16_t>(w - p);
+      ++d;
+    }
+    if (d != '0' || started || i == 4) {
+      put(d);
+      started = true;
+    }
+  }
   return *this;
 }
 

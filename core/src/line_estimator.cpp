@@ -4,16 +4,24 @@
 
 namespace lm {
 
-uint16_t blackness_permille(uint16_t adc, const SensorCal& cal) {
+uint32_t blackness_scale(const SensorCal& cal) {
   const int32_t span = static_cast<int32_t>(cal.black) - cal.white;
-  if (span <= 0) return adc > cal.threshold ? 1000 : 0;  // unusable levels: fall back to binary
-  const int32_t c = (static_cast<int32_t>(adc) - cal.white) * 1000 / span;
-  return static_cast<uint16_t>(clamp32(c, 0, 1000));
+  return span > 0 ? (1000UL << 16) / static_cast<uint32_t>(span) : 0;
+}
+
+uint16_t blackness_permille(uint16_t adc, const SensorCal& cal, uint32_t scale) {
+  if (scale == 0) return adc > cal.threshold ? 1000 : 0;  // unusable levels: fall back to binary
+  if (adc <= cal.white) return 0;
+  if (adc >= cal.black) return 1000;
+  // (adc - white) < span, so the product stays below 1000 * 2^16.
+  return static_cast<uint16_t>((static_cast<uint32_t>(adc - cal.white) * scale) >> 16);
 }
 
 void LineEstimator::configure(LineMode mode, const Calibration& cal) {
   mode_ = mode;
   cal_ = &cal;
+  scale_l_ = blackness_scale(cal.left);
+  scale_r_ = blackness_scale(cal.right);
 }
 
 void LineEstimator::reset() {
@@ -40,8 +48,8 @@ LineReading LineEstimator::update_binary(uint16_t left_adc, uint16_t right_adc) 
 
 LineReading LineEstimator::update_weighted(uint16_t left_adc, uint16_t right_adc) {
   LineReading r;
-  r.left_permille = blackness_permille(left_adc, cal_->left);
-  r.right_permille = blackness_permille(right_adc, cal_->right);
+  r.left_permille = blackness_permille(left_adc, cal_->left, scale_l_);
+  r.right_permille = blackness_permille(right_adc, cal_->right, scale_r_);
 
   if (r.left_permille >= kSeenPermille || r.right_permille >= kSeenPermille) {
     r.error_permille = static_cast<int16_t>((static_cast<int16_t>(r.left_permille) -

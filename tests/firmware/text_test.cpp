@@ -60,3 +60,20 @@ TEST(Text, ParseFixedTable) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Text, UnsignedTable) {
+  struct Case { uint32_t v; const char* s; };
+  const Case cases[] = {{0, "0"}, {7, "7"}, {10, "10"}, {65535, "65535"}, {65536, "65536"}, {100000, "100000"},
+                        {100001, "100001"}, {1234567, "1234567"}, {4000000000UL, "4000000000"},
+                        {4294967295UL, "4294967295"}, {99999, "99999"}, {1000000, "1000000"}};
+  for (const auto& c : cases) {
+    char buf[16];
+    lm::Text t(buf, sizeof buf);
+    t.put_u32(c.v);
+    EXPECT_STREQ(t.c_str(), c.s);
+  }
+}
+
+}  // namespace

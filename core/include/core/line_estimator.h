@@ -52,12 +52,20 @@ class LineEstimator {
 
   LineMode mode_ = LineMode::Binary;
   const Calibration* cal_ = nullptr;
+  uint32_t scale_l_ = 0;    // blackness_scale of each sensor
+  uint32_t scale_r_ = 0;
   bool tracked_ = false;    // the line was seen since the last reset/loss
   int8_t last_side_ = 0;    // +1 left, -1 right, 0 centre
   uint16_t peak_ = 0;       // highest blackness on last_side_ since both-white
 };
 
-// Calibrated blackness of one reading: 0 at the white mean, 1000 at the black mean.
-uint16_t blackness_permille(uint16_t adc, const SensorCal& cal);
+// Calibrated blackness of one reading: 0 at the white mean, 1000 at the black
+// mean. `scale` = blackness_scale(cal), computed once per calibration so the
+// tick needs a multiply, not a 32-bit division (~600 cycles on the AVR).
+uint32_t blackness_scale(const SensorCal& cal);
+uint16_t blackness_permille(uint16_t adc, const SensorCal& cal, uint32_t scale);
+inline uint16_t blackness_permille(uint16_t adc, const SensorCal& cal) {
+  return blackness_permille(adc, cal, blackness_scale(cal));
+}
 
 }  // namespace lm

@@ -19,7 +19,7 @@ class MedianFilter {
  public:
   void push(uint16_t sample) {
     window_[next_] = sample;
-    next_ = static_cast<uint8_t>((next_ + 1) % N);
+    if (++next_ == N) next_ = 0;  // not %: the AVR would call a 16-bit division
     if (count_ < N) ++count_;
   }
 
@@ -35,7 +35,7 @@ class MedianFilter {
       }
       sorted[j] = v;
     }
-    return sorted[(count_ - 1) / 2];
+    return sorted[static_cast<uint8_t>(count_ - 1) >> 1];
   }
 
   uint8_t count() const { return count_; }

@@ -16,11 +16,13 @@
 #define LM_FLASH PROGMEM
 #define LM_F(text) PSTR(text)
 inline uint8_t lm_flash_byte(const void* p) { return pgm_read_byte(p); }
+inline uint16_t lm_flash_u16(const uint16_t* p) { return pgm_read_word(p); }
 inline void lm_flash_copy(void* dst, const void* src, size_t n) { memcpy_P(dst, src, n); }
 #else
 #define LM_FLASH
 #define LM_F(text) (text)
 inline uint8_t lm_flash_byte(const void* p) { return *static_cast<const uint8_t*>(p); }
+inline uint16_t lm_flash_u16(const uint16_t* p) { return *p; }
 inline void lm_flash_copy(void* dst, const void* src, size_t n) { memcpy(dst, src, n); }
 #endif
 
