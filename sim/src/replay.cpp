@@ -182,10 +182,13 @@ TraceReplay replay_trace(const TelemetryLog& log, const std::string& name, const
     b.ir.set_mv(adc_count_to_mv(l), adc_count_to_mv(rr));
   };
   bool running = false;
+  size_t change = 0;
   for (size_t k = 0; k < log.rows.size(); ++k) {
     const double switch_ms = f0_ms + (tick_of[k] - 0.5) * period;
     b.mcu.run_until(static_cast<uint64_t>(switch_ms * 16000.0));
     feed(log.rows[k]);
+    for (; change < log.changes.size() && log.changes[change].before_row <= k; ++change)
+      b.uart.send("set " + log.changes[change].name + " " + log.changes[change].value);
     const bool rec_running = log.rows[k].state != "IDLE";
     if (rec_running && !running) b.uart.send("go");
     if (!rec_running && running) b.uart.send("stop");

@@ -139,7 +139,14 @@ TelemetryLog parse_telemetry_log(const std::string& text, const std::string& nam
       header = true;
       continue;
     }
-    if (!header || line.empty() || line[0] < '0' || line[0] > '9') continue;  // replies, boot text
+    if (header && line.rfind("OK ", 0) == 0) {  // "OK name=value": a parameter's value at this point
+      const std::string rest = line.substr(3);
+      const size_t eq = rest.find('=');
+      if (eq != std::string::npos && eq > 0 && rest.find(' ') == std::string::npos)
+        log.changes.push_back({log.rows.size(), rest.substr(0, eq), rest.substr(eq + 1)});
+      continue;
+    }
+    if (!header || line.empty() || line[0] < '0' || line[0] > '9') continue;  // other replies, boot text
     TelemetryRow row;
     std::string why;
     int col = 0;

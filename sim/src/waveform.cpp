@@ -82,7 +82,7 @@ Waveform parse_waveform(const std::string& text, const std::string& name) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
-    if (!split_csv(line, &f, &at)) throw file_error(name, n, static_cast<int>(line.size()), "unterminated quote");
+    if (!split_csv(line, &f, &at)) throw file_error(name, n, at.back(), "unterminated quote");
     if (col.empty()) {  // the header
       for (size_t i = 0; i < f.size(); ++i) {
         const std::string h = trim(f[i]);

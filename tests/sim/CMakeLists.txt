@@ -25,3 +25,11 @@ file(GLOB LM_SIM_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake
 foreach(f ${LM_SIM_CLI_TESTS})
   include(${f})
 endforeach()
+
+# The cross-target vectors compile into the host test as well.
+if(TARGET sim_core_vectors_test)
+  target_sources(sim_core_vectors_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/vectors/core_vectors.cpp)
+  target_include_directories(sim_core_vectors_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/vectors)
+  get_filename_component(LM_AVR_BIN_DIR ${LM_FIRMWARE_ELF} DIRECTORY)
+  target_compile_definitions(sim_core_vectors_test PRIVATE LM_AVR_BIN_DIR="${LM_AVR_BIN_DIR}")
+endif()

@@ -6,9 +6,12 @@
 //
 // replay_trace(): feeds a telemetry log recorded from a robot's serial port
 //   back to the firmware, tick by tick (recorded inputs at the recorded ticks,
-//   parameters from the log's "# name=value" dump, go/stop where the recorded
-//   state leaves or enters IDLE), and compares the firmware's decisions (state,
-//   PWM, direction) with the recorded ones.
+//   parameters from the log's "# name=value" dump and from "OK name=value"
+//   replies to `set` while streaming, go/stop where the recorded state leaves or
+//   enters IDLE), and compares the firmware's decisions (state, PWM,
+//   direction) with the recorded ones. Commands other than set/go/stop typed
+//   during the recording (e.g. `defaults`) leave no trace in the log and are
+//   not reproduced.
 //
 //   lmsim::ReplayOptions opt;
 //   opt.elf = "build/avr/bin/linemaster.elf";

@@ -46,6 +46,13 @@ struct TelemetryLog {
   std::vector<std::string> param_order;
   std::vector<TelemetryRow> rows;
   std::vector<int> row_lines;                 // source line of each row
+  // Parameter changes seen while streaming: the firmware answers `set` (and
+  // `get`) with "OK name=value"; before_row is the first row after the reply.
+  struct Change {
+    size_t before_row;
+    std::string name, value;
+  };
+  std::vector<Change> changes;
 };
 
 // Throws SimError(file:line:column) on a malformed row after the header, or

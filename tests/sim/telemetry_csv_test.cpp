@@ -1,0 +1,112 @@
+#include "sim/telemetry_csv.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/error.h"
+
+namespace {
+
+TEST(TelemetryCsv, ParsesARow) {
+  lmsim::TelemetryRow r;
+  ASSERT_TRUE(lmsim::parse_telemetry_row("2401,347,143,347,143,876;901,150,AVOID,1,151,-12,100,100,RR", &r));
+  EXPECT_EQ(r.t_ms, 2401u);
+  EXPECT_EQ(r.raw_l, 347);
+  EXPECT_EQ(r.filt_r, 143);
+  ASSERT_EQ(r.echoes.size(), 2u);
+  EXPECT_EQ(r.echoes[1].width_us, 901u);
+  EXPECT_EQ(r.dist, "150");
+  EXPECT_EQ(r.state, "AVOID");
+  EXPECT_TRUE(r.seen);
+  EXPECT_EQ(r.err, 151);
+  EXPECT_EQ(r.u, -12);
+  EXPECT_EQ(r.signed_left(), -100);
+  EXPECT_EQ(r.signed_right(), -100);
+}
+
+TEST(TelemetryCsv, EchoAndDistanceWords) {
+  lmsim::TelemetryRow r;
+  ASSERT_TRUE(lmsim::parse_telemetry_row("1,0,0,0,0,none;noresp;stuck,fault,IDLE,0,0,0,0,0,CC", &r));
+  ASSERT_EQ(r.echoes.size(), 3u);
+  EXPECT_EQ(r.echoes[0].kind, lmsim::EchoField::Kind::NoEcho);
+  EXPECT_EQ(r.echoes[1].kind, lmsim::EchoField::Kind::NoResponse);
+  EXPECT_EQ(r.echoes[2].kind, lmsim::EchoField::Kind::Stuck);
+  ASSERT_TRUE(lmsim::parse_telemetry_row("1,0,0,0,0,-,<20,SEARCH,0,0,0,100,100,RF", &r));
+  EXPECT_TRUE(r.echoes.empty());
+  EXPECT_EQ(r.signed_left(), -100);
+  EXPECT_EQ(r.signed_right(), 100);
+  ASSERT_TRUE(lmsim::parse_telemetry_row("1,0,0,0,0,-,none,AVOID,0,0,0,255,255,BB\r", &r));
+  EXPECT_EQ(r.signed_left(), 0);  // brake
+}
+
+TEST(TelemetryCsv, RejectsMalformedRowsWithColumn) {
+  struct Case { const char* line; int column; };
+  const Case cases[] = {
+      {"1,0,0,0,0,-,none,IDLE,0,0,0,0,0", 1},          // 13 fields
+      {"x,0,0,0,0,-,none,IDLE,0,0,0,0,0,CC", 1},
+      {"1,1024,0,0,0,-,none,IDLE,0,0,0,0,0,CC", 2},
+      {"1,0,0,0,0,12a,none,IDLE,0,0,0,0,0,CC", 6},
+      {"1,0,0,0,0,-,far,IDLE,0,0,0,0,0,CC", 7},
+      {"1,0,0,0,0,-,none,DANCE,0,0,0,0,0,CC", 8},
+      {"1,0,0,0,0,-,none,IDLE,2,0,0,0,0,CC", 9},
+      {"1,0,0,0,0,-,none,IDLE,0,9999,0,0,0,CC", 10},
+      {"1,0,0,0,0,-,none,IDLE,0,0,300,0,0,CC", 11},
+      {"1,0,0,0,0,-,none,IDLE,0,0,0,256,0,CC", 12},
+      {"1,0,0,0,0,-,none,IDLE,0,0,0,0,-1,CC", 13},
+      {"1,0,0,0,0,-,none,IDLE,0,0,0,0,0,CX", 14},
+  };
+  for (const auto& c : cases) {
+    lmsim::TelemetryRow r;
+    std::string why;
+    int col = 0;
+    EXPECT_FALSE(lmsim::parse_telemetry_row(c.line, &r, &why, &col)) << c.line;
+    EXPECT_EQ(col, c.column) << c.line << ": " << why;
+    EXPECT_FALSE(why.empty());
+  }
+}
+
+TEST(TelemetryCsv, LogWithParamsRepliesAndNoise) {
+  const std::string text =
+      "# LineMaster 0.1.0 reset=PORF \n"
+      "# eeprom: empty, using built-in defaults\n"
+      "OK stream on\n"
+      "# tick_ms=50\n"
+      "# kp=200.000\n"
+      "t_ms,raw_l,raw_r,filt_l,filt_r,echo_us,dist_mm,state,seen,err,u,pwm_l,pwm_r,dir\n"
+      "551,143,143,143,143,5828,1000,IDLE,0,0,0,0,0,CC\n"
+      "OK go\n"
+      "601,143,143,143,143,5828,1000,FOLLOW,0,0,0,150,150,FF\n"
+      "OK base_pwm=100\n"
+      "random junk the serial monitor caught\n"
+      "651,143,143,143,143,5828,1000,FOLLOW,0,0,0,100,100,FF\n";
+  const lmsim::TelemetryLog log = lmsim::parse_telemetry_log(text, "t.log");
+  EXPECT_EQ(log.params.at("tick_ms"), "50");
+  EXPECT_EQ(log.params.at("kp"), "200.000");
+  EXPECT_EQ(log.param_order.size(), 2u);  // "# eeprom: ..." and "# LineMaster" are not parameters
+  ASSERT_EQ(log.rows.size(), 3u);
+  EXPECT_EQ(log.row_lines[2], 12);
+  ASSERT_EQ(log.changes.size(), 1u);
+  EXPECT_EQ(log.changes[0].before_row, 2u);
+  EXPECT_EQ(log.changes[0].name, "base_pwm");
+  EXPECT_EQ(log.changes[0].value, "100");
+  EXPECT_TRUE(lmsim::looks_like_telemetry_log(text));
+  EXPECT_FALSE(lmsim::looks_like_telemetry_log("t_ms,ir_left_mv,ir_right_mv,distance_cm\n"));
+}
+
+TEST(TelemetryCsv, LogErrors) {
+  auto err = [](const std::string& text) {
+    try {
+      lmsim::parse_telemetry_log(text, "t.log");
+    } catch (const lmsim::SimError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string h = std::string(lmsim::kTelemetryHeader) + "\n";
+  EXPECT_NE(err("no header here\n").find("t.log: no telemetry header"), std::string::npos);
+  EXPECT_NE(err(h + "100,0,0,0,0,-,none,IDLE,0,0,0,0,0,CC\n50,0,0,0,0,-,none,IDLE,0,0,0,0,0,CC\n")
+                .find("t.log:3:1: time goes backwards"),
+            std::string::npos);
+  EXPECT_NE(err(h + "100,0,0,0,0,-,none,IDLE,0,0,0,0\n").find("t.log:2:1: expected 14 fields"), std::string::npos);
+}
+
+}  // namespace
