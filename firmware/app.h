@@ -77,25 +77,27 @@ class App {
   bool busy_reply();  // replies ERR busy and returns true when a save or calibration is under way
 
 
-  Settings settings_ = default_settings();
-  Pilot pilot_;
-  LineReader reader_;
-  LineReader::Result line_kind_ = LineReader::Result::None;  // a completed line waiting for poll()
+  // Every member has a constant initialiser, so the global App is constant-
+  // initialised into .bss with no start-up code; boot() gives the real values.
+  Settings settings_{};
+  Pilot pilot_{};
+  LineReader reader_{};
+  LineReader::Result line_kind_{};  // a completed line waiting for poll()
 
-  Calibrator calibrator_;
-  CalPhase cal_phase_ = CalPhase::Idle;
-  CalSource cal_source_ = CalSource::Default;
+  Calibrator calibrator_{};
+  CalPhase cal_phase_{};
+  CalSource cal_source_{};
 
-  Job job_ = Job::None;
-  uint8_t job_index_ = 0;
-  bool streaming_ = false;
-  bool saving_ = false;
-  bool reset_requested_ = false;
-  bool hang_requested_ = false;
-  uint16_t drops_ = 0;
-  LoadResult last_load_ = LoadResult::Empty;
-  RecordEncoder encoder_;
-  uint32_t now_ms_ = 0;
+  Job job_{};
+  uint8_t job_index_{};
+  bool streaming_{};
+  bool saving_{};
+  bool reset_requested_{};
+  bool hang_requested_{};
+  uint16_t drops_{};
+  LoadResult last_load_{};
+  RecordEncoder encoder_{};
+  uint32_t now_ms_{};
 };
 
 }  // namespace lm

@@ -42,12 +42,12 @@ class RecordEncoder {
   uint16_t crc() const { return crc_; }
 
  private:
-  const Settings* s_ = nullptr;
+  const Settings* s_ = nullptr;  // all set by begin()
   uint16_t payload_end_ = 0;
   uint16_t pos_ = 0;
   uint8_t param_ = 0;
   uint8_t byte_ = 0;
-  uint16_t crc_ = 0xFFFF;
+  uint16_t crc_ = 0;
 };
 
 // Decodes n bytes; on Ok *out holds the record's settings, otherwise *out is untouched.

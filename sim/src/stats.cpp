@@ -10,11 +10,12 @@ namespace lmsim::stats {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
 constexpr double kEpsilon = 1e-15;   // continued-fraction stopping step
 constexpr double kTiny = 1e-300;     // Lentz: stands in for a zero denominator
-// Convergence takes O(sqrt(max(a, b))) steps (NR 6.4); t with df = 1e9 needs
-// a few thousand, so this bound only stops a runaway.
-constexpr int kMaxIterations = 1000000;
+// Convergence takes O(sqrt(max(a, b))) steps at worst (NR 6.4); the t
+// distribution needs at most a few thousand, so this bound only stops a runaway.
+constexpr int kMaxIterations = 100000;
 
 void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("lmsim::stats: ") + what);
@@ -53,24 +54,62 @@ double beta_continued_fraction(double a, double b, double x) {
   return h;
 }
 
+// Stirling's series remainder: lgamma(x) = (x - 1/2) ln x - x + ln(2 pi) / 2 + this;
+// the next term, 1 / (1188 x^9), is below 1e-20 for x >= 100.
+double stirling_tail(double x) {
+  const double r = 1 / (x * x);
+  return (1.0 / 12 - r * (1.0 / 360 - r * (1.0 / 1260 - r / 1680))) / x;
+}
+
+// ln B(a, b). lgamma(big + small) - lgamma(big) cancels nearly every digit when big
+// is huge (t with df = 1e8: lgamma ~ 8e8, one ulp 1e-7), so for big >= 100 that
+// difference comes from Stirling's series, written so nothing large cancels.
+double log_beta(double a, double b) {
+  const double small = std::min(a, b), big = std::max(a, b);
+  if (big < 100) return log_gamma(a) + log_gamma(b) - log_gamma(a + b);
+  const double lgamma_ratio = (big - 0.5) * std::log1p(small / big) +
+                              small * std::log(big + small) - small +
+                              stirling_tail(big + small) - stirling_tail(big);
+  return log_gamma(small) - lgamma_ratio;
+}
+
 // I_x(a, b) with y = 1 - x given separately: the t distribution knows both
 // exactly, and 1 - x computed here would lose the digits of a tiny tail.
 double incomplete_beta(double a, double b, double x, double y) {
   if (x <= 0) return 0;
   if (y <= 0) return 1;
-  const double front = std::exp(log_gamma(a + b) - log_gamma(a) - log_gamma(b) +
-                                a * std::log(x) + b * std::log(y));
+  // ln x near 0 from log1p(-y): a * ln x must stay exact when a is huge.
+  const double log_x = x > 0.5 ? std::log1p(-y) : std::log(x);
+  const double log_y = y > 0.5 ? std::log1p(-x) : std::log(y);
+  const double front = std::exp(a * log_x + b * log_y - log_beta(a, b));
   // The fraction converges fast below the mean of Beta(a, b); above it, use
   // I_x(a, b) = 1 - I_y(b, a). Either way the small result is the direct one.
   if (x < (a + 1) / (a + b + 2)) return front * beta_continued_fraction(a, b, x) / a;
   return 1 - front * beta_continued_fraction(b, a, y) / b;
 }
 
+// Above this df the continued fraction, with a = df / 2, loses digits to
+// cancellation (1e-11 relative at 5e6, 1e-9 at 1e8, 1e-6 at 1e10), so
+// lower_tail switches to Fisher's expansion about the normal, next term O(1 / df^3).
+constexpr double kFisherDf = 1e7;
+
 // P(T <= t) for t <= 0, computed directly so that tiny tails keep their digits.
 double lower_tail(double t, double df) {
-  if (std::isinf(df)) return 0.5 * std::erfc(-t / std::sqrt(2.0));
   const double t2 = t * t;
-  if (std::isinf(t2)) return 0;  // below 1e-154 for any df >= 1; treated as 0
+  if (df > kFisherDf) {  // and df = infinity: the normal itself
+    if (std::isinf(t2)) return 0;  // far below the smallest double
+    const double g1 = (t2 + 1) * t / 4;
+    const double g2 = (((3 * t2 - 7) * t2 - 5) * t2 - 3) * t / 96;
+    const double pdf = std::exp(-t2 / 2) / std::sqrt(2 * kPi);
+    return 0.5 * std::erfc(-t / std::sqrt(2.0)) - pdf * (g1 / df + g2 / (df * df));
+  }
+  if (std::isinf(t2)) {
+    // |t| > 1e154: x = df / t^2 may underflow, but the tail (~|t|^-df) need not.
+    // The leading term I_x(a, b) = x^a / (a B(a, b)) is then exact to the last digit.
+    const double a = df / 2;
+    const double log_x = std::log(df) - 2 * std::log(std::fabs(t));
+    return 0.5 * std::exp(a * log_x - log_beta(a, 0.5)) / a;
+  }
   return 0.5 * incomplete_beta(df / 2, 0.5, df / (df + t2), t2 / (df + t2));
 }
 

@@ -83,12 +83,12 @@ class ObstacleFsm {
 
   const Config* cfg_ = nullptr;
   State state_ = State::Follow;
-  AvoidPhase phase_ = AvoidPhase::Done;
+  AvoidPhase phase_ = AvoidPhase::Stop;
   uint16_t phase_left_ = 0;   // ticks left in the current AVOID phase
   uint16_t ticks_ = 0;        // ticks since the state was entered
   uint8_t lost_ = 0;
   int8_t last_side_ = 0;      // +1 line last seen left, -1 right
-  bool spin_left_ = true;     // chosen on SEARCH / RECOVER entry
+  bool spin_left_ = false;    // chosen on SEARCH / RECOVER entry
   bool entered_ = false;
 };
 

@@ -21,7 +21,7 @@ class OnOff {
   }
 
  private:
-  int16_t turn_pwm_ = 60;
+  int16_t turn_pwm_ = 0;
 };
 
 }  // namespace lm

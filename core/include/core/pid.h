@@ -57,11 +57,12 @@ class Pid {
  private:
   void update_i_limit();
 
+  // Zero until configure() (no start-up code for a Pid in .bss).
   PidGains gains_{0, 0, 0};
-  uint16_t dt_ms_ = 50;
+  uint16_t dt_ms_ = 0;
   int32_t integral_limit_milli_ = 0;
   int32_t i_limit_upwm_ = 0;
-  int16_t output_limit_pwm_ = 255;
+  int16_t output_limit_pwm_ = 0;
   bool conditional_ = false;
   bool saturated_high_ = false;  // last output was clipped at +limit
   bool saturated_low_ = false;

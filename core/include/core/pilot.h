@@ -70,9 +70,10 @@ class Pilot {
  private:
   int16_t control(int16_t error_permille, bool reset);
 
+  // Zero until configure(): a Pilot in .bss needs no start-up code.
   const Config* cfg_ = nullptr;
   const Calibration* cal_ = nullptr;
-  uint16_t speed_cm_s_ = 34321;
+  uint16_t speed_cm_s_ = 0;
   MedianFilter<kMedianWindow> left_;
   MedianFilter<kMedianWindow> right_;
   LineEstimator estimator_;
@@ -81,7 +82,7 @@ class Pilot {
   Pid pid_;
   OnOff onoff_;
   bool running_ = false;
-  Range last_range_{RangeStatus::NoEcho, 0};
+  Range last_range_{};  // NoEcho until the first ping
 };
 
 }  // namespace lm

@@ -29,10 +29,10 @@ struct EchoSample {
 };
 
 enum class RangeStatus : uint8_t {
-  Ok = 0,     // distance_mm valid, 20..4000 mm
+  NoEcho = 0, // nothing answered (also: no ping yet)
+  Ok,         // distance_mm valid, 20..4000 mm
   TooClose,   // echo shorter than the 2 cm minimum
   TooFar,     // echo beyond 400 cm but not a timeout
-  NoEcho,     // nothing answered
   Fault,      // no response / stuck high
 };
 

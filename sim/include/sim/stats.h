@@ -1,15 +1,17 @@
 // Statistics over simulated trials, the ones the paper reports: mean, sample
 // SD, t-based 95 % CI, one-tailed Welch t-test, Cohen's d, improvement %.
 // Pure <cmath>; the Student t distribution comes from the regularized
-// incomplete beta function (continued fraction, Numerical Recipes' betacf).
+// incomplete beta function (continued fraction, Numerical Recipes' betacf),
+// and above df = 1e7 from Fisher's expansion about the normal.
 //
 //   namespace st = lmsim::stats;
-//   std::vector<double> baseline = ..., tuned = ...;   // e.g. RMS lateral error per lap, cm
-//   st::Summary s = st::summarize(tuned);               // s.mean, s.stddev, [s.ci95_low, s.ci95_high]
+//   std::vector<double> baseline = ..., tuned = ...;  // e.g. RMS lateral error per lap, cm
+//   st::Summary s = st::summarize(tuned);      // s.mean, s.stddev, [s.ci95_low, s.ci95_high]
 //   st::WelchResult w = st::welch_t_test(baseline, tuned);
-//   bool better = w.p_one_tailed < 0.05;                // H1: mean(baseline) > mean(tuned)
+//   bool better = w.p_one_tailed < 0.05;       // H1: mean(baseline) > mean(tuned)
 //   double d = st::cohens_d(baseline, tuned);
-//   double pct = st::improvement_percent(st::summarize(baseline).mean, s.mean);  // 2.08 -> 1.18: 43.3
+//   double pct = st::improvement_percent(st::summarize(baseline).mean, s.mean);
+//                                              // means 2.08 -> 1.18 give 43.3 (%)
 //
 // Inputs are assumed finite. Functions that cannot give a meaningful number
 // (an empty sample, p out of range, a zero baseline) throw std::invalid_argument
@@ -37,12 +39,14 @@ Summary summarize(const std::vector<double>& x);
 // ln|Gamma(x)|, x > 0.
 double log_gamma(double x);
 
-// I_x(a, b) for a, b > 0, x in [0, 1]; about 1e-13 relative for moderate a, b.
+// I_x(a, b) for a, b > 0, x in [0, 1]: ~1e-14 relative while a, b <= ~1e3;
+// digits go as max(a, b) grows (~1e-11 at 2.5e6).
 double regularized_incomplete_beta(double a, double b, double x);
 
 // P(T <= t) for Student's t with df > 0 degrees of freedom (df need not be an
-// integer; df = infinity is the standard normal). Tails stay accurate far
-// below 1e-16: the small side is never computed as 1 - (something near 1).
+// integer; df = infinity is the standard normal). The small side is never
+// 1 - (something near 1), so tails keep their relative precision: ~1e-14 up
+// to df = 300, ~1e-11 up to 1e7; above, ~1e-12 for |t| <= 10, 1e-9 at |t| = 20.
 double student_t_cdf(double t, double df);
 
 // The t with student_t_cdf(t, df) = p, p in (0, 1); p = 0 / 1 give -inf / +inf.
