@@ -2,12 +2,15 @@
 # .elf/.hex/.map plus a size report checked against budgets.
 
 add_library(lm_avr_mcu INTERFACE)
+# Size flags, measured on linemaster.elf (docs/size.md): link-time optimisation
+# and shared prologues/epilogues (-mcall-prologues) are the big ones.
+set(LM_AVR_SIZE_FLAGS -Os -flto -mcall-prologues -fno-inline-small-functions -mrelax)
 target_compile_options(lm_avr_mcu INTERFACE
-  -mmcu=atmega328p -Os
+  -mmcu=atmega328p ${LM_AVR_SIZE_FLAGS}
   -ffunction-sections -fdata-sections
   $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>)
 target_compile_definitions(lm_avr_mcu INTERFACE F_CPU=16000000UL)
-target_link_options(lm_avr_mcu INTERFACE -mmcu=atmega328p -Wl,--gc-sections)
+target_link_options(lm_avr_mcu INTERFACE -mmcu=atmega328p ${LM_AVR_SIZE_FLAGS} -Wl,--gc-sections)
 
 # lm_avr_firmware(<target> FLASH_BUDGET <bytes> RAM_BUDGET <bytes>)
 # Writes bin/<target>.elf, .hex, .map and fails the build when text+data or
