@@ -25,9 +25,17 @@ void LineEstimator::configure(LineMode mode, const Calibration& cal) {
 }
 
 void LineEstimator::reset() {
+  tracked_ = true;  // placed on the line: it is between the sensors
+  last_side_ = 0;
+  peak_ = 0;
+  between_ = 0;
+}
+
+void LineEstimator::forget() {
   tracked_ = false;
   last_side_ = 0;
   peak_ = 0;
+  between_ = 0;
 }
 
 LineReading LineEstimator::update(uint16_t left_adc, uint16_t right_adc) {
@@ -59,15 +67,18 @@ LineReading LineEstimator::update_weighted(uint16_t left_adc, uint16_t right_adc
     const uint16_t level = side > 0 ? r.left_permille : (side < 0 ? r.right_permille : 0);
     if (!tracked_ || side != last_side_) peak_ = 0;
     if (level > peak_) peak_ = level;
+    if (peak_ >= kOverPermille && side != 0) r.error_permille = static_cast<int16_t>(side * 500);  // far side: hold
     last_side_ = side;
     tracked_ = true;
+    between_ = 0;
     return r;
   }
 
   // Both sensors white.
-  if (tracked_ && peak_ < kOverPermille) {
-    r.error_permille = 0;  // the line went back between the sensors
+  if (tracked_ && peak_ < kOverPermille && between_ < kMaxBetweenSamples) {
+    r.error_permille = 0;  // the line is between the sensors
     r.seen = true;
+    ++between_;
     last_side_ = 0;
     peak_ = 0;
     return r;

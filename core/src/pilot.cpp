@@ -62,7 +62,7 @@ PilotOutputs Pilot::tick(const PilotInputs& in) {
     } else {
       out.command = f.command;
     }
-    if (f.state == State::Search && f.entered) estimator_.reset();
+    if (f.state == State::Search && f.entered) estimator_.forget();
     if (f.gave_up) {
       running_ = false;
       out.gave_up = true;

@@ -9,8 +9,11 @@ Board::Board(const std::string& elf_path, Hcsr04::ResponseFn sonar_fn)
   ir.set_mv(700, 700);
   uart.on_line([this](const SerialLine& l) {
     TelemetryRow r;
-    if (!l.text.empty() && l.text[0] >= '0' && l.text[0] <= '9' && parse_telemetry_row(l.text, &r))
-      rows_.push_back(TimedRow{l.t_s, r});
+    if (!l.text.empty() && l.text[0] >= '0' && l.text[0] <= '9' && parse_telemetry_row(l.text, &r)) {
+      const TimedRow row{l.t_s, r};
+      if (on_row_) on_row_(row);
+      if (keep_rows_) rows_.push_back(row);
+    }
   });
 }
 

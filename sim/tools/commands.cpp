@@ -31,6 +31,7 @@ std::vector<Command> all_commands(CLI::App& app) {
   c.push_back(add_replay(app));
   c.push_back(add_bench(app));
   c.push_back(add_board(app));
+  c.push_back(add_run(app));
   return c;
 }
 

@@ -21,6 +21,7 @@ void add_elf_option(CLI::App* sub, std::string* elf);
 Command add_replay(CLI::App& app);      // cmd_replay.cpp
 Command add_bench(CLI::App& app);       // cmd_bench.cpp
 Command add_board(CLI::App& app);       // cmd_board.cpp
+Command add_run(CLI::App& app);         // cmd_run.cpp
 
 std::vector<Command> all_commands(CLI::App& app);
 

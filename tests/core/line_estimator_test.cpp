@@ -40,23 +40,41 @@ TEST(LineEstimator, BlacknessMapsWhiteToZeroBlackToThousand) {
 }
 
 TEST(LineEstimator, WeightedErrorIsHalfTheDifference) {
-  lm::LineEstimator est;
-  est.configure(lm::LineMode::Weighted, cal());
   struct Case { uint16_t l, r; int16_t e; };
-  const Case cases[] = {{500, 100, 250}, {900, 100, 500}, {100, 340, -150}, {900, 900, 0}, {700, 500, 125}};
+  const Case cases[] = {{500, 100, 250}, {900, 100, 500}, {100, 340, -150}, {900, 900, 0}, {600, 500, 62}};
   for (const auto& c : cases) {
+    lm::LineEstimator est;  // fresh: no history
+    est.configure(lm::LineMode::Weighted, cal());
+    est.reset();
     const lm::LineReading r = est.update(c.l, c.r);
     EXPECT_EQ(r.error_permille, c.e);
     EXPECT_TRUE(r.seen);
   }
 }
 
-TEST(LineEstimator, WeightedStartsLostUntilLineSeen) {
+// Placed on the line, the robot sees white on both sides: between, for up to
+// kMaxBetweenSamples; a line that never shows up after that is lost.
+TEST(LineEstimator, WeightedStartsBetweenThenTimesOut) {
   lm::LineEstimator est;
   est.configure(lm::LineMode::Weighted, cal());
-  lm::LineReading r = est.update(100, 100);
+  est.reset();
+  for (int i = 0; i < lm::LineEstimator::kMaxBetweenSamples; ++i) {
+    const lm::LineReading r = est.update(100, 100);
+    ASSERT_TRUE(r.seen) << i;
+    ASSERT_EQ(r.error_permille, 0);
+  }
+  const lm::LineReading r = est.update(100, 100);
   EXPECT_FALSE(r.seen);
   EXPECT_EQ(r.error_permille, 0);
+  EXPECT_TRUE(est.update(340, 100).seen);  // touched again: tracking
+}
+
+TEST(LineEstimator, ForgetMeansLostUntilSeen) {
+  lm::LineEstimator est;
+  est.configure(lm::LineMode::Weighted, cal());
+  est.reset();
+  est.forget();
+  EXPECT_FALSE(est.update(100, 100).seen);
 }
 
 // The straddling case: centred on a 2 cm line with 3 cm spacing reads white on
@@ -65,7 +83,7 @@ TEST(LineEstimator, WeightedCentredBetweenSensorsIsSeen) {
   lm::LineEstimator est;
   est.configure(lm::LineMode::Weighted, cal());
   est.update(340, 100);  // line touching the left sensor's inner edge (c = 300)
-  for (int i = 0; i < 50; ++i) {
+  for (int i = 0; i < lm::LineEstimator::kMaxBetweenSamples; ++i) {
     const lm::LineReading r = est.update(100, 100);
     ASSERT_TRUE(r.seen);
     ASSERT_EQ(r.error_permille, 0);
@@ -79,8 +97,10 @@ TEST(LineEstimator, WeightedLostOutsideHoldsSide) {
   est.configure(lm::LineMode::Weighted, cal());
   est.update(500, 100);
   est.update(900, 100);   // left fully black (peak 1000)
-  est.update(400, 100);   // outer edge
-  lm::LineReading r = est.update(100, 100);
+  lm::LineReading r = est.update(400, 100);  // an edge again: near or far, the sensor cannot tell
+  EXPECT_TRUE(r.seen);
+  EXPECT_EQ(r.error_permille, 500) << "after the peak, full scale holds";
+  r = est.update(100, 100);
   EXPECT_FALSE(r.seen);
   EXPECT_EQ(r.error_permille, 500);
   r = est.update(100, 100);
@@ -101,9 +121,12 @@ TEST(LineEstimator, WeightedLostOutsideHoldsSide) {
 TEST(LineEstimator, ResetForgetsTheSide) {
   lm::LineEstimator est;
   est.configure(lm::LineMode::Weighted, cal());
-  est.update(300, 100);
+  est.update(900, 100);
+  est.update(100, 100);  // lost to the left
   est.reset();
-  EXPECT_FALSE(est.update(100, 100).seen);
+  const lm::LineReading r = est.update(100, 100);
+  EXPECT_TRUE(r.seen);
+  EXPECT_EQ(r.error_permille, 0);
 }
 
 }  // namespace

@@ -120,13 +120,15 @@ TEST(Pilot, SearchTimeoutStopsThePilot) {
   EXPECT_TRUE(out.gave_up);
   EXPECT_FALSE(rig.pilot.running());
   EXPECT_EQ(out.command, lm::kCoast);
-  EXPECT_EQ(k, 11 + 20);  // SEARCH entered on the 11th lost sample, then 20 ticks (1 s) of spin
+  EXPECT_EQ(k, 40 + 11 + 20);  // 40 samples between, SEARCH on the 11th lost one, then 20 ticks (1 s) of spin
 }
 
 TEST(Pilot, StraddlingCentredLineDoesNotSearchInTunedMode) {
   Rig rig(lm::tuned_config());
-  rig.tick(340, 100);  // edge seen once
-  for (int i = 0; i < 200; ++i) ASSERT_EQ(rig.tick(100, 100).state, State::Follow);
+  for (int k = 0; k < 10; ++k) {  // the edge touched now and then, as on a straight
+    rig.tick(340, 100);
+    for (int i = 0; i < 30; ++i) ASSERT_EQ(rig.tick(100, 100).state, State::Follow);
+  }
 }
 
 TEST(Pilot, StraddlingCentredLineSearchesInPaperMode) {

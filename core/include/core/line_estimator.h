@@ -13,9 +13,12 @@
 //   sensors read white when centred, so a both-white reading is classified
 //   by what came before it: after a sensor saw only the line's inner edge the
 //   line is between the sensors (seen, e = 0); after a sensor was mostly over
-//   the line (c >= 750) it may have slipped outside, so the line is lost and e
-//   holds full scale toward that side. Before the line is first seen, both
-//   white means lost.
+//   the line (c >= 750) it may be on the line's far side, so e holds full
+//   scale toward that side from then on, and both-white means lost (still
+//   holding). A sensor cannot tell the line's near edge from its far edge;
+//   holding full scale turns an outward slip into a recovery instead of a loss.
+//   At start (reset) the robot is assumed placed on the line (between); a line
+//   not touched by either sensor for kMaxBetweenSamples counts as lost.
 //
 //   lm::LineEstimator est;
 //   est.configure(lm::LineMode::Weighted, calibration);
@@ -40,10 +43,12 @@ class LineEstimator {
  public:
   static constexpr uint16_t kSeenPermille = 250;  // a sensor this black sees the line
   static constexpr uint16_t kOverPermille = 750;  // a sensor this black was over the line
+  static constexpr uint8_t kMaxBetweenSamples = 40;  // 2 s at 20 Hz with the line unseen: lost
 
   // Keeps a reference to cal, which must outlive the estimator.
   void configure(LineMode mode, const Calibration& cal);
-  void reset();  // forget the line's whereabouts (start, after SEARCH)
+  void reset();   // at start: the robot was placed on the line (between the sensors)
+  void forget();  // the line is lost: nothing is assumed until a sensor sees it
   LineReading update(uint16_t left_adc, uint16_t right_adc);
 
  private:
@@ -54,9 +59,10 @@ class LineEstimator {
   const Calibration* cal_ = nullptr;
   uint32_t scale_l_ = 0;    // blackness_scale of each sensor
   uint32_t scale_r_ = 0;
-  bool tracked_ = false;    // the line was seen since the last reset/loss
+  bool tracked_ = false;    // the line is under or between the sensors
   int8_t last_side_ = 0;    // +1 left, -1 right, 0 centre
   uint16_t peak_ = 0;       // highest blackness on last_side_ since both-white
+  uint8_t between_ = 0;     // both-white samples in a row while tracked
 };
 
 // Calibrated blackness of one reading: 0 at the white mean, 1000 at the black

@@ -11,6 +11,7 @@
 #pragma once
 #include <stdint.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,10 @@ class Board {
   void start_streaming();
 
   const std::vector<TimedRow>& telemetry() const { return rows_; }
+  // Called for every telemetry row as it arrives.
+  void on_row(std::function<void(const TimedRow&)> f) { on_row_ = std::move(f); }
+  // false: rows are passed to on_row only, not kept (long runs).
+  void keep_rows(bool keep) { keep_rows_ = keep; }
   void clear_telemetry() { rows_.clear(); }
   const TelemetryRow* last_row() const { return rows_.empty() ? nullptr : &rows_.back().row; }
 
@@ -57,6 +62,8 @@ class Board {
 
  private:
   std::vector<TimedRow> rows_;
+  std::function<void(const TimedRow&)> on_row_;
+  bool keep_rows_ = true;
 };
 
 }  // namespace lmsim

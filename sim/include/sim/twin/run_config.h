@@ -1,0 +1,27 @@
+// Which firmware configuration a twin run uses, as the serial commands a user
+// would type: a preset ("tuned", the firmware's default; "paper", exactly what
+// the paper prints) or a JSON file
+//
+//   {"defaults": "paper", "set": {"line_mode": "weighted", "kp": 200}}
+//
+// ("defaults" optional, default "tuned"; "set" values are numbers or strings,
+// applied in file order after the preset).
+//
+//   lmsim::twin::RunConfig c = lmsim::twin::load_run_config("paper");
+//   for (const auto& cmd : c.commands) board.command(cmd);
+#pragma once
+#include <string>
+#include <vector>
+
+namespace lmsim::twin {
+
+struct RunConfig {
+  std::string name;                   // "tuned", "paper" or the file name
+  std::vector<std::string> commands;  // e.g. "defaults paper", "set kp 200"
+};
+
+// Throws SimError naming the file and key on bad input.
+RunConfig load_run_config(const std::string& preset_or_file);
+RunConfig parse_run_config(const std::string& json_text, const std::string& name);
+
+}  // namespace lmsim::twin

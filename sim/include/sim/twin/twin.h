@@ -1,0 +1,90 @@
+// The digital twin: the real firmware ELF drives the world model in closed
+// loop. Every millisecond of simulated time (a cycle timer, so physics and MCU
+// share one clock) the L298N outputs move the robot, and the IR sensors' new
+// millivolts go to the ADC; each ping asks the sonar model. The firmware is
+// configured over serial exactly as a user would (preset, `set`s, then the
+// paper's calibration: robot on white, `cal white`, on black, `cal black`),
+// streams telemetry, and runs until it finishes the track, gives up, or the
+// time runs out. A 240 Hz "camera" (as in the paper) samples the lateral
+// error of the chassis centre against the part of the line being followed.
+//
+//   lmsim::twin::TwinOptions o;
+//   o.elf = "build/avr/bin/linemaster.elf";
+//   o.track = "paper";
+//   lmsim::twin::TwinResult r = lmsim::twin::run_twin(o);
+//   r.completed, r.tracking.mean, r.state_time_s["AVOID"] ...
+#pragma once
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/parts/uart_link.h"
+#include "sim/stats.h"
+#include "sim/twin/power.h"
+
+namespace lmsim::twin {
+
+struct TwinOptions {
+  std::string elf;
+  std::string track = "paper";   // built-in name or JSON file
+  std::string config = "tuned";  // preset or JSON file (run_config.h)
+  int base_pwm = -1;             // > 0: `set base_pwm`
+  std::string controller;        // "pid" / "onoff": `set controller`
+  std::vector<std::string> extra_commands;  // more serial commands before `go`
+  uint32_t seed = 1;
+  bool randomize = false;        // draw sensor levels, motor spread, start pose from the seed
+  double start_lateral_cm = 0;   // start pose displaced left (+) of the line
+  double start_heading_deg = 0;  // and turned (+ = left)
+  double ambient_mv = 0;         // IR ambient offset (sunlight)
+  double max_time_s = 0;         // 0: 3 x the track at the nominal speed, + 30 s
+  bool calibrate = true;
+  double camera_hz = 240;
+  bool keep_trace = true;        // samples and serial lines for pictures/CSV
+  std::function<void(double progress_fraction, double sim_time_s)> on_progress;  // about once per simulated second
+};
+
+struct Sample {  // one camera frame
+  double t_s, x_cm, y_cm, heading_rad, s_cm, lateral_cm;
+  std::string state;
+};
+
+struct StateChange {
+  double t_s;
+  std::string state;
+};
+
+struct ObstacleReport {
+  double at_cm = 0;
+  bool met = false;       // the robot came within 30 cm (true sonar distance) of it
+  bool detected = false;  // DETECT or AVOID while it was within 40 cm
+  bool avoided = false;   // got past it without touching it and was following the line again
+  double met_t_s = -1, detect_t_s = -1, avoid_t_s = -1, passed_t_s = -1;
+};
+
+struct TwinResult {
+  std::string track, config, end_reason;  // completed / timeout / gave up / watchdog reset / stuck
+  bool completed = false;
+  double track_length_cm = 0, progress_cm = 0;
+  double sim_time_s = 0, wall_time_s = 0, realtime_factor = 0;
+  double run_time_s = 0;               // from `go` to the end
+  double mean_speed_m_s = 0;           // progress / time while following
+  stats::Summary tracking;             // |lateral| in cm while FOLLOW/DETECT, 240 Hz
+  double tracking_signed_mean_cm = 0;
+  std::map<std::string, double> state_time_s;
+  std::vector<ObstacleReport> obstacles;
+  int line_lost_events = 0;            // entries into SEARCH
+  int collisions = 0;
+  int resets = 0;
+  ModeTimes modes;
+  double avg_current_ma = 0, battery_runtime_h = 0;
+  std::vector<StateChange> states;     // every state change, from telemetry
+  std::vector<Sample> samples;         // camera frames (keep_trace)
+  std::vector<SerialLine> serial;      // everything the firmware printed (keep_trace)
+  uint64_t telemetry_rows = 0;
+};
+
+// Throws SimError for bad tracks, configurations or firmware that will not boot.
+TwinResult run_twin(const TwinOptions& opt);
+
+}  // namespace lmsim::twin

@@ -1,0 +1,334 @@
+#include "sim/twin/twin.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "sim/board.h"
+#include "sim/error.h"
+#include "sim/twin/run_config.h"
+#include "sim/world/robot.h"
+#include "sim/world/sonar_model.h"
+#include "sim/world/tcrt5000.h"
+#include "sim/world/track.h"
+#include "sim/world/world_params.h"
+
+extern "C" {
+#include <sim_avr.h>
+#include <sim_cycle_timers.h>
+#include <sim_time.h>
+}
+
+namespace lmsim::twin {
+namespace {
+
+using world::Pose;
+using world::Vec2;
+
+constexpr double kPhysicsDtS = 0.001;
+constexpr double kMetCm = 30;         // "met": the obstacle came this close to the sonar
+constexpr double kDetectCm = 40;      // a DETECT/AVOID counts for an obstacle within this
+constexpr double kStuckS = 30;        // no progress for this long ends the run
+constexpr double kCompleteMarginCm = 2;
+
+double nominal_speed_m_s(int pwm) { return std::max(0.05, 0.003 * (pwm - 16.7)); }
+
+bool following(const std::string& s) { return s == "FOLLOW" || s == "DETECT"; }
+
+// Everything one run owns; the cycle-timer callbacks reach it through `this`.
+class Run {
+ public:
+  explicit Run(const TwinOptions& opt);
+  TwinResult go();
+
+ private:
+  void physics();
+  void camera();
+  void arm_timers();
+  void on_row(const TimedRow& r);
+  void calibrate_sensors();
+  bool on_curve(double s_cm) const;
+  double ir_level_mv(const world::Tcrt5000& s, double black_fraction, std::mt19937& rng) const;
+
+  const TwinOptions& opt_;
+  world::Track track_;
+  world::WorldParams wp_;
+  std::mt19937 rng_world_, rng_motor_, rng_ir_, rng_sonar_;
+  world::Robot robot_;
+  world::Tcrt5000 ir_l_, ir_r_;
+  world::SonarModel sonar_;
+  std::unique_ptr<Board> board_;
+  TwinResult res_;
+
+  double calibrate_fraction_ = -1;  // >= 0: both sensors see this much black (calibration)
+  std::string state_ = "IDLE";
+  bool started_ = false;
+  bool ran_ = false;                // the firmware has left IDLE since `go`
+  double go_t_s_ = 0;
+  double cam_next_ = 0;             // next camera frame, in cycles (fractional)
+  double s_hint_ = 0;
+  double last_progress_t_s_ = 0;
+  double last_progress_cm_ = 0;
+  std::vector<double> tracking_;
+  double signed_sum_ = 0;
+  double follow_time_s_ = 0;
+  double follow_start_s_ = -1, follow_start_progress_ = 0, follow_distance_cm_ = 0;
+};
+
+Run::Run(const TwinOptions& opt)
+    : opt_(opt),
+      track_(world::Track::load(opt.track)),
+      rng_world_(opt.seed),
+      rng_motor_(opt.seed * 4 + 1),
+      rng_ir_(opt.seed * 4 + 2),
+      rng_sonar_(opt.seed * 4 + 3) {
+  if (opt.randomize) wp_.randomize(rng_world_);
+  wp_.ir.ambient_mv = opt.ambient_mv;
+  robot_ = world::Robot(wp_.robot);
+  ir_l_ = world::Tcrt5000(wp_.ir_sensor(0));
+  ir_r_ = world::Tcrt5000(wp_.ir_sensor(1));
+  sonar_ = world::SonarModel(wp_.sonar);
+
+  double lateral = opt.start_lateral_cm, heading_deg = opt.start_heading_deg;
+  if (opt.randomize) {  // a hand-placed robot: within 1.5 cm and 5 degrees of the line
+    lateral += std::uniform_real_distribution<double>(-1.5, 1.5)(rng_world_);
+    heading_deg += std::uniform_real_distribution<double>(-5, 5)(rng_world_);
+  }
+  const Pose s = track_.start();
+  Pose start{s.x_cm - std::sin(s.heading_rad) * lateral, s.y_cm + std::cos(s.heading_rad) * lateral,
+             s.heading_rad + heading_deg * world::kPi / 180.0};
+  robot_.reset(start);
+  robot_.set_obstacles(&track_.obstacles());
+
+  board_ = std::make_unique<Board>(opt.elf, [this] {
+    Hcsr04::Response r;
+    const std::optional<double> d = sonar_.measure_cm(robot_.sonar_pose(), track_.obstacles(), rng_sonar_);
+    if (d.has_value()) {
+      r.kind = Hcsr04::Response::Kind::Distance;
+      r.value = d.value();
+    }
+    return r;
+  });
+  board_->keep_rows(false);
+  board_->uart.keep_lines(opt.keep_trace);
+  board_->on_row([this](const TimedRow& r) { on_row(r); });
+  board_->mcu.on_reset([this] { arm_timers(); });
+  for (const auto& o : track_.obstacles()) {
+    ObstacleReport rep;
+    rep.at_cm = o.at_cm;
+    res_.obstacles.push_back(rep);
+  }
+  arm_timers();
+}
+
+void Run::arm_timers() {
+  avr_t* avr = board_->mcu.avr();
+  avr_cycle_timer_register(
+      avr, Mcu::us_to_cycles(1000),
+      [](avr_t* a, avr_cycle_count_t when, void* self) -> avr_cycle_count_t {
+        static_cast<Run*>(self)->physics();
+        return when + avr_usec_to_cycles(a, 1000);
+      },
+      this);
+  cam_next_ = static_cast<double>(board_->mcu.cycle()) + Mcu::kFrequencyHz / opt_.camera_hz;
+  avr_cycle_timer_register(
+      avr, static_cast<avr_cycle_count_t>(Mcu::kFrequencyHz / opt_.camera_hz),
+      [](avr_t*, avr_cycle_count_t, void* self) -> avr_cycle_count_t {
+        Run* r = static_cast<Run*>(self);
+        r->camera();
+        r->cam_next_ += Mcu::kFrequencyHz / r->opt_.camera_hz;
+        return static_cast<avr_cycle_count_t>(r->cam_next_);
+      },
+      this);
+}
+
+double Run::ir_level_mv(const world::Tcrt5000& s, double f, std::mt19937& rng) const {
+  const double v = s.level_mv(f) + std::normal_distribution<double>(0, s.params().noise_sigma_mv)(rng);
+  return std::clamp(v, 0.0, 5000.0);
+}
+
+void Run::physics() {
+  robot_.step(kPhysicsDtS, board_->bridge.command(), rng_motor_);
+  uint16_t l, r;
+  if (calibrate_fraction_ >= 0) {
+    l = static_cast<uint16_t>(std::lround(ir_level_mv(ir_l_, calibrate_fraction_, rng_ir_)));
+    r = static_cast<uint16_t>(std::lround(ir_level_mv(ir_r_, calibrate_fraction_, rng_ir_)));
+  } else {
+    l = ir_l_.read_mv(track_, robot_.ir_sensor_position(0), rng_ir_);
+    r = ir_r_.read_mv(track_, robot_.ir_sensor_position(1), rng_ir_);
+  }
+  board_->ir.set_mv(l, r);
+}
+
+bool Run::on_curve(double s_cm) const {
+  for (const auto& seg : track_.segments())
+    if (s_cm >= seg.s0_cm && s_cm < seg.s0_cm + seg.length_cm) return seg.is_arc();
+  return false;
+}
+
+void Run::camera() {
+  const double t = board_->mcu.time_s();
+  const world::Quad q = robot_.footprint();
+  Vec2 c{0, 0};
+  for (const Vec2& v : q) {
+    c.x_cm += v.x_cm / 4;
+    c.y_cm += v.y_cm / 4;
+  }
+  const world::Track::Projection p = track_.project_near(c, s_hint_, 60);
+  s_hint_ = p.s_cm;
+  const double dt = 1.0 / opt_.camera_hz;
+  if (started_) {
+    if (p.distance_cm < 15 && p.s_cm > res_.progress_cm) res_.progress_cm = p.s_cm;
+    if (res_.progress_cm > last_progress_cm_ + 5) {
+      last_progress_cm_ = res_.progress_cm;
+      last_progress_t_s_ = t;
+    }
+    res_.modes.add(mode_of(ran_ ? state_ : "IDLE", on_curve(p.s_cm)), dt);
+    if (following(state_)) {
+      tracking_.push_back(p.distance_cm);
+      signed_sum_ += p.lateral_cm;
+    }
+    // Obstacles: met, detected, got past.
+    const Pose sp = robot_.sonar_pose();
+    for (size_t i = 0; i < track_.obstacles().size(); ++i) {
+      ObstacleReport& o = res_.obstacles[i];
+      const world::Obstacle& ob = track_.obstacles()[i];
+      const std::optional<double> d = sonar_.true_distance_cm(sp, {ob});
+      const bool close = (d.has_value() && d.value() < kMetCm) || robot_.touching();
+      if (!o.met && close) {
+        o.met = true;
+        o.met_t_s = t;
+      }
+      if (!o.detected && (state_ == "DETECT" || state_ == "AVOID") && d.has_value() && d.value() < kDetectCm) {
+        o.detected = true;
+        o.detect_t_s = t;
+      }
+      if (o.detected && o.avoid_t_s < 0 && state_ == "AVOID") o.avoid_t_s = t;
+      if (o.met && !o.avoided && state_ == "FOLLOW" && p.distance_cm < 3 &&
+          p.s_cm > ob.at_cm + ob.depth_cm / 2 + 10) {
+        o.avoided = o.detected && robot_.collisions() == 0;
+        o.passed_t_s = t;
+      }
+    }
+  }
+  if (opt_.keep_trace)
+    res_.samples.push_back(Sample{t, robot_.pose().x_cm, robot_.pose().y_cm, robot_.pose().heading_rad, p.s_cm,
+                                  p.lateral_cm, ran_ ? state_ : "IDLE"});
+}
+
+void Run::on_row(const TimedRow& r) {
+  ++res_.telemetry_rows;
+  const std::string& s = r.row.state;
+  if (started_ && s != "IDLE") ran_ = true;
+  if (s != state_) {
+    if (s == "SEARCH") ++res_.line_lost_events;
+    if (started_) res_.states.push_back(StateChange{r.t_s, s});
+    state_ = s;
+  }
+}
+
+void Run::calibrate_sensors() {
+  // The paper's threshold calibration, as a user does it: sensors over white,
+  // `cal white`; over black, `cal black`.
+  calibrate_fraction_ = 0;
+  board_->run_ms(100);
+  const std::string w = board_->command("cal white", 10000);
+  if (w.rfind("OK", 0) != 0) throw SimError("calibration on white failed: " + w);
+  calibrate_fraction_ = 1;
+  board_->run_ms(100);
+  const std::string b = board_->command("cal black", 10000);
+  calibrate_fraction_ = -1;
+  if (b.rfind("OK", 0) != 0) throw SimError("calibration on black failed: " + b);
+}
+
+TwinResult Run::go() {
+  const auto wall0 = std::chrono::steady_clock::now();
+  res_.track = track_.name();
+  res_.track_length_cm = track_.length_cm();
+  board_->boot();
+  const RunConfig cfg = load_run_config(opt_.config);
+  res_.config = cfg.name;
+  std::vector<std::string> commands = cfg.commands;
+  if (opt_.base_pwm > 0) commands.push_back("set base_pwm " + std::to_string(opt_.base_pwm));
+  if (!opt_.controller.empty()) commands.push_back("set controller " + opt_.controller);
+  commands.insert(commands.end(), opt_.extra_commands.begin(), opt_.extra_commands.end());
+  for (const std::string& c : commands) {
+    const std::string reply = board_->command(c);
+    if (reply.rfind("OK", 0) != 0) throw SimError(cfg.name + ": the firmware refused '" + c + "': " + reply);
+  }
+  if (opt_.calibrate) calibrate_sensors();
+  const std::string pwm_reply = board_->command("get base_pwm");
+  const int pwm = std::atoi(pwm_reply.substr(pwm_reply.find('=') + 1).c_str());
+  board_->start_streaming();
+  board_->uart.send("go");
+  started_ = true;
+  go_t_s_ = board_->mcu.time_s();
+  last_progress_t_s_ = go_t_s_;
+  const double max_s = opt_.max_time_s > 0 ? opt_.max_time_s
+                                           : 3.0 * track_.length_cm() / 100.0 / nominal_speed_m_s(pwm) + 30.0;
+  double next_report = go_t_s_ + 1.0;
+  while (true) {
+    board_->run_ms(10);
+    const double t = board_->mcu.time_s();
+    if (res_.progress_cm >= track_.length_cm() - kCompleteMarginCm) {
+      res_.completed = true;
+      res_.end_reason = "completed";
+      break;
+    }
+    if (board_->mcu.resets() > 0) {
+      res_.end_reason = "watchdog reset";
+      break;
+    }
+    if (ran_ && state_ == "IDLE") {
+      res_.end_reason = "gave up (the firmware stopped: line not found)";
+      break;
+    }
+    if (t - last_progress_t_s_ > kStuckS) {
+      res_.end_reason = "stuck (no progress for 30 s, state " + state_ + ")";
+      break;
+    }
+    if (t - go_t_s_ > max_s) {
+      res_.end_reason = "timeout";
+      break;
+    }
+    if (board_->mcu.crashed()) {
+      res_.end_reason = "MCU crashed";
+      break;
+    }
+    if (opt_.on_progress && t >= next_report) {
+      opt_.on_progress(res_.progress_cm / track_.length_cm(), t - go_t_s_);
+      next_report += 1.0;
+    }
+  }
+  const double end_t = board_->mcu.time_s();
+  res_.sim_time_s = end_t;
+  res_.run_time_s = end_t - go_t_s_;
+  res_.tracking = stats::summarize(tracking_);
+  res_.tracking_signed_mean_cm = tracking_.empty() ? 0 : signed_sum_ / tracking_.size();
+  // Time per state, from the state changes since `go`.
+  for (size_t i = 0; i < res_.states.size(); ++i) {
+    const double until = i + 1 < res_.states.size() ? res_.states[i + 1].t_s : end_t;
+    res_.state_time_s[res_.states[i].state] += until - res_.states[i].t_s;
+  }
+  for (const char* s : {"FOLLOW", "DETECT", "AVOID", "RECOVER", "SEARCH"}) res_.state_time_s[s] += 0;
+  const double follow_s = res_.state_time_s["FOLLOW"] + res_.state_time_s["DETECT"];
+  res_.mean_speed_m_s = follow_s > 0 ? res_.progress_cm / 100.0 / res_.run_time_s : 0;
+  res_.collisions = robot_.collisions();
+  res_.resets = board_->mcu.resets();
+  res_.avg_current_ma = res_.modes.average_current_ma();
+  res_.battery_runtime_h = runtime_h(res_.avg_current_ma);
+  if (opt_.keep_trace) res_.serial = board_->uart.lines();
+  res_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  res_.realtime_factor = res_.wall_time_s > 0 ? res_.sim_time_s / res_.wall_time_s : 0;
+  return res_;
+}
+
+}  // namespace
+
+TwinResult run_twin(const TwinOptions& opt) {
+  Run run(opt);
+  return run.go();
+}
+
+}  // namespace lmsim::twin
