@@ -34,8 +34,10 @@ void relax_level_interrupts(avr_t* avr) {
 }
 
 // simavr's own messages: errors and warnings go to stderr, chatter is dropped.
-void quiet_logger(avr_t* /*avr*/, const int level, const char* format, va_list ap) {
-  if (level > LOG_WARNING) return;
+// A core's avr->log (LOG_WARNING here) can lower that further: lmsim board
+// mutes the warnings a blank application provokes.
+void quiet_logger(avr_t* avr, const int level, const char* format, va_list ap) {
+  if (level > LOG_WARNING || (avr && level > avr->log)) return;
   std::fputs("simavr: ", stderr);
   std::vfprintf(stderr, format, ap);
 }
@@ -54,11 +56,10 @@ void check_avr_elf(const std::string& path) {
   f.read(reinterpret_cast<char*>(h), sizeof h);
   if (f.gcount() < 20 || h[0] != 0x7F || h[1] != 'E' || h[2] != 'L' || h[3] != 'F')
     throw SimError(path + ": not an ELF file (expected the firmware's .elf, e.g. build/avr/bin/linemaster.elf)");
-  if (h[4] != 1) throw SimError(path + ": a 64-bit ELF, not an AVR firmware");
-  const unsigned machine = h[18] | (h[19] << 8);
-  if (machine != 83)  // EM_AVR
-    throw SimError(path + ": ELF for machine " + std::to_string(machine) + ", not the AVR (83); "
-                   "pass the avr-gcc build (build/avr/bin/linemaster.elf)");
+  const unsigned machine = h[18] | (h[19] << 8);  // e_machine, same offset in 32- and 64-bit ELFs
+  if (machine != 83 || h[4] != 1)                 // EM_AVR, ELFCLASS32
+    throw SimError(path + ": ELF for machine " + std::to_string(machine) + (h[4] == 2 ? " (64-bit)" : "") +
+                   ", not the AVR (83); pass the avr-gcc build (build/avr/bin/linemaster.elf)");
 }
 
 Mcu::Mcu(const std::string& elf_path) {
@@ -79,6 +80,21 @@ Mcu::Mcu(const std::string& elf_path) {
   std::free(fw.eeprom);
   avr_->frequency = kFrequencyHz;
   avr_->vcc = avr_->avcc = avr_->aref = 5000;
+  install_hooks();
+}
+
+Mcu::Mcu(Erased) {
+  avr_global_logger_set(quiet_logger);
+  avr_ = avr_make_mcu_by_name("atmega328p");
+  if (!avr_) throw SimError("libsimavr has no atmega328p core");
+  avr_init(avr_);  // flash 0xFF, reset vector 0, MCUSR = PORF
+  avr_->log = LOG_WARNING;
+  avr_->frequency = kFrequencyHz;
+  avr_->vcc = avr_->avcc = avr_->aref = 5000;
+  install_hooks();
+}
+
+void Mcu::install_hooks() {
   avr_->custom.data = this;
   avr_->sleep = [](avr_t* avr, avr_cycle_count_t how_long) { sleep_hook(avr, how_long); };
 

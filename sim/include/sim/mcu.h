@@ -27,6 +27,11 @@ class Mcu {
 
   // Throws SimError when the file is missing, not an ELF, or not for the AVR.
   explicit Mcu(const std::string& elf_path);
+  // A chip with no firmware: flash erased (0xFF) as a new part; lmsim board then
+  // puts a bootloader in with load_hex() and set_reset_vector().
+  //   lmsim::Mcu mcu{lmsim::Mcu::Erased{}};
+  struct Erased {};
+  explicit Mcu(Erased);
   ~Mcu();
   Mcu(const Mcu&) = delete;
   Mcu& operator=(const Mcu&) = delete;
@@ -62,6 +67,7 @@ class Mcu {
 
  private:
   static void sleep_hook(avr_t* avr, uint64_t how_long);
+  void install_hooks();  // both constructors, once avr_ is initialised
   void notify_reset();
 
   avr_t* avr_ = nullptr;
