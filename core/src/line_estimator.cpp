@@ -38,9 +38,9 @@ void LineEstimator::forget() {
   between_ = 0;
 }
 
-LineReading LineEstimator::update(uint16_t left_adc, uint16_t right_adc, int8_t turning) {
+LineReading LineEstimator::update(uint16_t left_adc, uint16_t right_adc) {
   return mode_ == LineMode::Binary ? update_binary(left_adc, right_adc)
-                                   : update_weighted(left_adc, right_adc, turning);
+                                   : update_weighted(left_adc, right_adc);
 }
 
 LineReading LineEstimator::update_binary(uint16_t left_adc, uint16_t right_adc) const {
@@ -54,7 +54,7 @@ LineReading LineEstimator::update_binary(uint16_t left_adc, uint16_t right_adc) 
   return r;
 }
 
-LineReading LineEstimator::update_weighted(uint16_t left_adc, uint16_t right_adc, int8_t turning) {
+LineReading LineEstimator::update_weighted(uint16_t left_adc, uint16_t right_adc) {
   LineReading r;
   r.left_permille = blackness_permille(left_adc, cal_->left, scale_l_);
   r.right_permille = blackness_permille(right_adc, cal_->right, scale_r_);
@@ -67,17 +67,15 @@ LineReading LineEstimator::update_weighted(uint16_t left_adc, uint16_t right_adc
     const uint16_t level = side > 0 ? r.left_permille : (side < 0 ? r.right_permille : 0);
     if (!tracked_ || side != last_side_) peak_ = 0;
     if (level > peak_) peak_ = level;
-    // Past the peak and not turning toward it: the line is sliding outward, hold.
-    if (peak_ >= kOverPermille && side != 0 && turning != side) r.error_permille = static_cast<int16_t>(side * 500);
+    if (peak_ >= kOverPermille && side != 0) r.error_permille = static_cast<int16_t>(side * 500);  // far side: hold
     last_side_ = side;
     tracked_ = true;
     between_ = 0;
     return r;
   }
 
-  // Both sensors white: between, unless the line went out past a sensor.
-  const bool went_out = peak_ >= kOverPermille && turning != last_side_;
-  if (tracked_ && !went_out && between_ < kMaxBetweenSamples) {
+  // Both sensors white.
+  if (tracked_ && peak_ < kOverPermille && between_ < kMaxBetweenSamples) {
     r.error_permille = 0;  // the line is between the sensors
     r.seen = true;
     ++between_;

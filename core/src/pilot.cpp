@@ -14,7 +14,6 @@ void Pilot::configure(const Config& cfg, const Calibration& cal) {
 }
 
 void Pilot::start() {
-  turning_ = 0;
   left_.reset();
   right_.reset();
   estimator_.reset();
@@ -48,7 +47,7 @@ PilotOutputs Pilot::tick(const PilotInputs& in) {
     debounce_.add(last_range_, cfg_->obstacle_mm);
   }
   out.range = last_range_;
-  out.line = estimator_.update(out.left_filtered, out.right_filtered, turning_);
+  out.line = estimator_.update(out.left_filtered, out.right_filtered);
   out.u_pwm = 0;
   out.gave_up = false;
   out.command = kCoast;
@@ -70,9 +69,6 @@ PilotOutputs Pilot::tick(const PilotInputs& in) {
       out.command = kCoast;
     }
   }
-  // A clear difference between the wheels is a turn (PWM counts, signed duty).
-  const int16_t diff = static_cast<int16_t>(out.command.right_pwm - out.command.left_pwm);
-  turning_ = out.command.brake ? 0 : (diff > kTurnPwm ? 1 : (diff < -kTurnPwm ? -1 : 0));
   out.running = running_;
   return out;
 }

@@ -12,18 +12,17 @@
 //   black means, e = (c_L - c_R)/2. With 3 cm spacing and a 2 cm line both
 //   sensors read white when centred, so a both-white reading is classified
 //   by what came before it: after a sensor saw only the line's inner edge the
-//   line is between the sensors (seen, e = 0). After a sensor was mostly over
-//   the line (c >= 750) a single sensor cannot tell the line's near edge from
-//   its far edge, but the robot's own motion can: turning toward that side
-//   moves the line back inward (so it is reported as it reads, and both-white
-//   then means between); otherwise the line is sliding outward, so e holds full
-//   scale toward that side and both-white means lost (still holding).
+//   line is between the sensors (seen, e = 0); after a sensor was mostly over
+//   the line (c >= 750) it may be on the line's far side, so e holds full
+//   scale toward that side from then on, and both-white means lost (still
+//   holding). A sensor cannot tell the line's near edge from its far edge;
+//   holding full scale turns an outward slip into a recovery instead of a loss.
 //   At start (reset) the robot is assumed placed on the line (between); a line
 //   not touched by either sensor for kMaxBetweenSamples counts as lost.
 //
 //   lm::LineEstimator est;
 //   est.configure(lm::LineMode::Weighted, calibration);
-//   lm::LineReading r = est.update(left_adc, right_adc, turning);  // turning: +1 left, -1 right, 0
+//   lm::LineReading r = est.update(left_adc, right_adc);
 //   if (!r.seen) ++lost;
 #pragma once
 #include <stdint.h>
@@ -50,12 +49,11 @@ class LineEstimator {
   void configure(LineMode mode, const Calibration& cal);
   void reset();   // at start: the robot was placed on the line (between the sensors)
   void forget();  // the line is lost: nothing is assumed until a sensor sees it
-  // turning: the robot's last command, +1 turning left, -1 right, 0 straight.
-  LineReading update(uint16_t left_adc, uint16_t right_adc, int8_t turning = 0);
+  LineReading update(uint16_t left_adc, uint16_t right_adc);
 
  private:
   LineReading update_binary(uint16_t left_adc, uint16_t right_adc) const;
-  LineReading update_weighted(uint16_t left_adc, uint16_t right_adc, int8_t turning);
+  LineReading update_weighted(uint16_t left_adc, uint16_t right_adc);
 
   LineMode mode_ = LineMode::Binary;
   const Calibration* cal_ = nullptr;

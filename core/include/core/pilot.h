@@ -28,7 +28,6 @@ namespace lm {
 
 constexpr uint8_t kMedianWindow = 5;
 constexpr uint8_t kMaxSamplesPerTick = 5;
-constexpr int16_t kTurnPwm = 20;  // wheel duties this far apart count as turning (estimator)
 
 struct PilotInputs {
   const uint16_t* left_adc;   // this tick's samples, oldest first
@@ -84,7 +83,6 @@ class Pilot {
   OnOff onoff_;
   bool running_ = false;
   Range last_range_{};  // NoEcho until the first ping
-  int8_t turning_ = 0;  // last command: +1 turning left, -1 right, 0 straight
 };
 
 }  // namespace lm
