@@ -69,7 +69,7 @@ HexImage parse_ihex(const std::string& text, const std::string& name, uint32_t l
     switch (type) {
       case 0x00: {
         const uint32_t addr = base + offset;
-        if (addr + count > limit)
+        if (addr >= limit || count > limit - addr)  // no wrap-around past 2^32
           throw file_error(name, line_no, 4, "data at 0x" + [&] {
             std::ostringstream s;
             s << std::hex << addr;

@@ -53,7 +53,8 @@ TEST(PtyBoard, RefusesDataThatWrapsPastTheAddressSpace) {
   // Extended linear address 0xFFFF, 32 bytes at 0xFFF0: 0xFFFFFFF0 + 32 wraps to 0x10.
   std::string rec = ":20FFF000" + std::string(64, '0') + "F1\n";
   const std::string e = construction_error(":02000004FFFFFC\n" + rec + ":00000001FF\n");
-  EXPECT_NE(e.find("outside the 32 KB flash"), std::string::npos) << e;
+  // The hex reader itself refuses it (no 32-bit wrap-around), before PtyBoard's own check.
+  EXPECT_NE(e.find("runs past the end of flash"), std::string::npos) << e;
 }
 
 TEST(PtyBoard, StartsInOptibootWithAnErasedApplication) {

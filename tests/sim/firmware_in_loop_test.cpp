@@ -129,18 +129,18 @@ TEST_F(FirmwareTest, LineLostForMoreThanTenSamplesSearchesAtPwm100) {
   board.command("go");
   board.run_ms(200);
   const size_t from = board.telemetry().size();
-  board.ir.set_mv(kWhiteMv, kWhiteMv);  // ...slips out: lost
-  board.run_ms(1000);
-  int lost_rows = 0;
-  std::string entered;
-  for (size_t i = from; i < board.telemetry().size() && entered.empty(); ++i) {
+  board.ir.set_mv(kWhiteMv, kWhiteMv);  // ...gone: lost once the estimator stops assuming it is between
+  board.run_ms(4000);
+  // SEARCH comes on the 11th consecutive not-seen sample (more than 10).
+  int unseen_before = 0;
+  bool entered = false;
+  for (size_t i = from; i < board.telemetry().size() && !entered; ++i) {
     const auto& r = board.telemetry()[i].row;
-    if (r.state == "SEARCH") entered = r.state;
-    else ++lost_rows;
+    if (r.state == "SEARCH") entered = true;
+    else unseen_before = r.seen ? 0 : unseen_before + 1;
   }
-  EXPECT_EQ(entered, "SEARCH");
-  EXPECT_GE(lost_rows, 10);
-  EXPECT_LE(lost_rows, 12);
+  EXPECT_TRUE(entered);
+  EXPECT_EQ(unseen_before, 10) << "10 unseen FOLLOW rows, the 11th unseen sample enters SEARCH";
   const lmsim::WheelCommand c = board.bridge.command();
   EXPECT_EQ(std::abs(c.left), 100);
   EXPECT_EQ(c.left, -c.right);

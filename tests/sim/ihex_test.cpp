@@ -154,3 +154,20 @@ TEST(Ihex, MissingFileIsReported) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(IhexWrap, DataThatWrapsPast4GiBIsRefused) {
+  // Extended linear address 0xFFFF, 32 bytes at 0xFFF0: 0xFFFFFFF0 + 32 would wrap to 0x10.
+  const std::string text = ":02000004FFFFFC\n:20FFF000" + std::string(64, '0') + "F1\n:00000001FF\n";
+  try {
+    lmsim::parse_ihex(text, "wrap.hex");
+    FAIL() << "accepted";
+  } catch (const lmsim::SimError& e) {
+    EXPECT_NE(std::string(e.what()).find("wrap.hex:2:4: data at 0xfffffff0 runs past the end of flash"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
