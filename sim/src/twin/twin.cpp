@@ -111,7 +111,6 @@ Run::Run(const TwinOptions& opt)
     return r;
   });
   board_->keep_rows(false);
-  board_->uart.keep_lines(opt.keep_trace);
   board_->on_row([this](const TimedRow& r) { on_row(r); });
   board_->mcu.on_reset([this] { arm_timers(); });
   for (const auto& o : track_.obstacles()) {
