@@ -24,7 +24,7 @@
 
 namespace lm {
 
-constexpr uint8_t kRecordVersion = 1;
+constexpr uint8_t kRecordVersion = 2;
 constexpr uint8_t kRecordHeader = 4;
 constexpr uint8_t kRecordMaxSize = 128;
 

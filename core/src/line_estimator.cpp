@@ -25,14 +25,15 @@ void LineEstimator::configure(LineMode mode, const Calibration& cal) {
 }
 
 void LineEstimator::reset() {
+  forget();
   tracked_ = true;  // placed on the line: it is between the sensors
-  last_side_ = 0;
-  peak_ = 0;
-  between_ = 0;
 }
 
 void LineEstimator::forget() {
   tracked_ = false;
+  in_contact_ = false;
+  from_outside_ = false;
+  falling_ = false;
   last_side_ = 0;
   peak_ = 0;
   between_ = 0;
@@ -65,26 +66,42 @@ LineReading LineEstimator::update_weighted(uint16_t left_adc, uint16_t right_adc
     r.seen = true;
     const int8_t side = r.error_permille > 0 ? 1 : (r.error_permille < 0 ? -1 : 0);
     const uint16_t level = side > 0 ? r.left_permille : (side < 0 ? r.right_permille : 0);
-    if (!tracked_ || side != last_side_) peak_ = 0;
+    if (!in_contact_ || side != last_side_) {  // the line has just come under this sensor
+      // From beyond it: lost on this side and back. Lost on the other side and
+      // now here means it swept across the gap: it comes from the gap.
+      from_outside_ = !tracked_ && side == last_side_;
+      peak_ = 0;
+      falling_ = false;
+    }
     if (level > peak_) peak_ = level;
-    if (peak_ >= kOverPermille && side != 0) r.error_permille = static_cast<int16_t>(side * 500);  // far side: hold
+    else if (level + kFallPermille < peak_) falling_ = true;
+    if (side != 0) {
+      const bool past_middle = peak_ >= kOverPermille;
+      // From outside: full scale until the line has crossed the sensor's middle,
+      // then its inner edge as read. From the gap: as read until the middle,
+      // then full scale (it is sliding outward).
+      const bool hold = from_outside_ ? !(past_middle && falling_) : past_middle;
+      if (hold) r.error_permille = static_cast<int16_t>(side * 500);
+    }
     last_side_ = side;
+    in_contact_ = true;
     tracked_ = true;
     between_ = 0;
     return r;
   }
 
-  // Both sensors white.
-  if (tracked_ && peak_ < kOverPermille && between_ < kMaxBetweenSamples) {
-    r.error_permille = 0;  // the line is between the sensors
+  // Both sensors white: the line left the last sensor inward (between) or outward (lost).
+  in_contact_ = false;
+  const bool past_middle = peak_ >= kOverPermille;
+  const bool went_out = last_side_ != 0 && (from_outside_ ? !past_middle : past_middle);
+  if (tracked_ && !went_out && between_ < kMaxBetweenSamples) {
+    r.error_permille = 0;
     r.seen = true;
     ++between_;
-    last_side_ = 0;
-    peak_ = 0;
     return r;
   }
-  tracked_ = false;  // lost: keep turning toward the side it left by
-  r.error_permille = static_cast<int16_t>(last_side_ * 500);
+  tracked_ = false;  // lost: beyond the sensor, so turn harder than for a line under it
+  r.error_permille = static_cast<int16_t>(last_side_ * kLostPermille);
   r.seen = false;
   return r;
 }

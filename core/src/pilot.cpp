@@ -44,7 +44,7 @@ PilotOutputs Pilot::tick(const PilotInputs& in) {
   out.range_fresh = in.echo_count > 0;
   for (uint8_t i = 0; i < in.echo_count; ++i) {
     last_range_ = echo_to_range(in.echoes[i], speed_cm_s_);
-    debounce_.add(last_range_, cfg_->obstacle_mm);
+    debounce_.add(last_range_, cfg_->obstacle_mm, cfg_->echo_forgive);
   }
   out.range = last_range_;
   out.line = estimator_.update(out.left_filtered, out.right_filtered);
@@ -58,7 +58,7 @@ PilotOutputs Pilot::tick(const PilotInputs& in) {
     out.state = f.state;
     if (f.follow) {
       out.u_pwm = control(out.line.error_permille, f.entered);
-      out.command = mix(cfg_->base_pwm, out.u_pwm, cfg_->steer_toward != 0);
+      out.command = mix(cfg_->base_pwm, out.u_pwm, cfg_->steer_toward != 0, cfg_->turn_slowdown_pct);
     } else {
       out.command = f.command;
     }

@@ -92,35 +92,39 @@ TEST(LineEstimator, WeightedCentredBetweenSensorsIsSeen) {
 
 // After a sensor was mostly over the line, both-white means it slipped outside:
 // lost, holding full error toward that side.
-TEST(LineEstimator, WeightedLostOutsideHoldsSide) {
+// The weighted estimator's reading of events, step by step (cal: white 100,
+// black 900, so adc 500 = half black, 900 = all black).
+TEST(LineEstimator, WeightedFollowsWhereTheLineCameFrom) {
+  struct Step { uint16_t l, r; bool seen; int16_t e; const char* why; };
+  const Step steps[] = {
+      {500, 100, true, 250, "from the gap onto the left sensor: as read"},
+      {900, 100, true, 500, "past its middle"},
+      {400, 100, true, 500, "an edge again, sliding outward: hold full scale"},
+      {100, 100, false, 1000, "gone outside the left sensor: lost, turn harder"},
+      {100, 100, false, 1000, "still lost"},
+      {400, 100, true, 500, "back from outside: full scale until past the middle"},
+      {900, 100, true, 500, "the middle"},
+      {500, 100, true, 250, "falling on the inner edge: as read"},
+      {100, 100, true, 0, "into the gap: between"},
+      {100, 500, true, -250, "onto the right sensor from the gap"},
+      {100, 900, true, -500, "past its middle"},
+      {100, 100, false, -1000, "lost right"},
+      {500, 100, true, 250, "seen on the other side: it swept across the gap, as read"},
+  };
   lm::LineEstimator est;
   est.configure(lm::LineMode::Weighted, cal());
-  est.update(500, 100);
-  est.update(900, 100);   // left fully black (peak 1000)
-  lm::LineReading r = est.update(400, 100);  // an edge again: near or far, the sensor cannot tell
-  EXPECT_TRUE(r.seen);
-  EXPECT_EQ(r.error_permille, 500) << "after the peak, full scale holds";
-  r = est.update(100, 100);
-  EXPECT_FALSE(r.seen);
-  EXPECT_EQ(r.error_permille, 500);
-  r = est.update(100, 100);
-  EXPECT_FALSE(r.seen);
-  EXPECT_EQ(r.error_permille, 500);
-  // Right side likewise.
   est.reset();
-  est.update(100, 900);
-  r = est.update(100, 100);
-  EXPECT_FALSE(r.seen);
-  EXPECT_EQ(r.error_permille, -500);
-  // Seen again: tracking resumes.
-  r = est.update(100, 500);
-  EXPECT_TRUE(r.seen);
-  EXPECT_EQ(r.error_permille, -250);
+  for (const auto& st : steps) {
+    const lm::LineReading r = est.update(st.l, st.r);
+    EXPECT_EQ(r.seen, st.seen) << st.why;
+    EXPECT_EQ(r.error_permille, st.e) << st.why;
+  }
 }
 
 TEST(LineEstimator, ResetForgetsTheSide) {
   lm::LineEstimator est;
   est.configure(lm::LineMode::Weighted, cal());
+  est.update(500, 100);
   est.update(900, 100);
   est.update(100, 100);  // lost to the left
   est.reset();

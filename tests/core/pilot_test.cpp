@@ -145,7 +145,8 @@ TEST(Pilot, OnOffController) {
   Rig rig(c);
   const lm::PilotOutputs out = rig.tick(100, 600);  // line right
   EXPECT_EQ(out.u_pwm, -c.onoff_pwm);
-  EXPECT_EQ(out.command.left_pwm, c.base_pwm + c.onoff_pwm);
+  EXPECT_EQ(out.command, lm::mix(c.base_pwm, out.u_pwm, true, c.turn_slowdown_pct));
+  EXPECT_GT(out.command.left_pwm, out.command.right_pwm);
 }
 
 }  // namespace

@@ -81,3 +81,26 @@ TEST(Ultrasonic, DebounceCountsConsecutiveNearSamples) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Ultrasonic, DebounceForgivesShortGapsWhenAsked) {
+  const lm::Range near{lm::RangeStatus::Ok, 150};
+  const lm::Range none{lm::RangeStatus::NoEcho, 0};
+  const lm::Range fault{lm::RangeStatus::Fault, 0};
+  lm::ObstacleDebounce d;
+  d.add(near, 200, 1);
+  d.add(near, 200, 1);
+  d.add(none, 200, 1);  // one gap: forgiven, not counted
+  EXPECT_EQ(d.streak(), 2);
+  d.add(near, 200, 1);
+  EXPECT_EQ(d.streak(), 3);
+  d.add(none, 200, 1);
+  d.add(fault, 200, 1);  // two in a row: the run is broken
+  EXPECT_EQ(d.streak(), 0);
+  d.add(near, 200, 1);
+  d.add({lm::RangeStatus::Ok, 900}, 200, 1);  // a far sample always breaks it
+  EXPECT_EQ(d.streak(), 0);
+}
+
+}  // namespace

@@ -48,6 +48,13 @@ class AppTest : public ::testing::Test {
     for (uint16_t i = 0; i < enc.size(); ++i) fake.eeprom[i] = enc.next();
   }
 
+  // The tuned default Kp as the firmware prints it, e.g. "100.000".
+  static std::string kp_text() {
+    const int32_t kp = lm::tuned_config().kp_milli;
+    return std::to_string(kp / 1000) + "." + std::string(3 - std::to_string(kp % 1000).size(), '0') +
+           std::to_string(kp % 1000);
+  }
+
   lm::App app;
   uint32_t now_ = 0;
 };
@@ -99,7 +106,7 @@ TEST_F(AppTest, RepliesStartWithOkOrErr) {
 
 TEST_F(AppTest, GetAndSet) {
   boot();
-  EXPECT_EQ(cmd("get kp"), "OK kp=" + std::string(lm::tuned_config().kp_milli == 200000 ? "200.000" : "?") + "\n");
+  EXPECT_EQ(cmd("get kp"), "OK kp=" + kp_text() + "\n");
   EXPECT_EQ(cmd("set kp 4.8"), "OK kp=4.800\n");
   EXPECT_EQ(app.settings().config.kp_milli, 4800);
   EXPECT_EQ(cmd("set controller onoff"), "OK controller=onoff\n");
@@ -133,7 +140,7 @@ TEST_F(AppTest, CommandWaitsForTxRoom) {
   EXPECT_FALSE(app.accepts_input());  // the line waits; further bytes stay in the UART buffer
   fake.room = 127;
   app.poll();
-  EXPECT_EQ(fake.tx, "OK kp=200.000\n");
+  EXPECT_EQ(fake.tx, "OK kp=" + kp_text() + "\n");
   EXPECT_TRUE(app.accepts_input());
 }
 
@@ -149,6 +156,7 @@ TEST_F(AppTest, GoFollowsStopCoasts) {
 
 TEST_F(AppTest, SetWhileRunningRetunesBumplessly) {
   boot();
+  cmd("set turn_slow 0");  // no slow-down in turns, so base is what the wheels average
   cmd("go");
   tick(400, 150, 3);
   cmd("set base_pwm 90");
@@ -220,7 +228,7 @@ TEST_F(AppTest, SaveRunsInTheBackgroundAndRefusesChanges) {
   EXPECT_TRUE(app.saving());
   EXPECT_EQ(cmd("set kp 1"), "ERR busy: saving\n");
   EXPECT_EQ(cmd("save"), "ERR busy: saving\n");
-  EXPECT_EQ(cmd("get kp"), "OK kp=200.000\n");  // reading is fine
+  EXPECT_EQ(cmd("get kp"), "OK kp=" + kp_text() + "\n");  // reading is fine
   tick(150, 150, 3);                             // the loop keeps running
   fake.finish_eeprom();
   fake.tx.clear();
@@ -253,7 +261,7 @@ TEST_F(AppTest, ParamsListsEverything) {
   for (size_t p = 0, q; (q = out.find('\n', p)) != std::string::npos; p = q + 1) lines.push_back(out.substr(p, q - p));
   ASSERT_EQ(lines.size(), 1u + lm::param_count());
   EXPECT_EQ(lines[0], "OK params " + std::to_string(lm::param_count()));
-  EXPECT_EQ(lines[8], "# kp=200.000 [0..1000]");
+  EXPECT_EQ(lines[8], "# kp=" + kp_text() + " [0..1000]");
 }
 
 TEST_F(AppTest, StreamDumpsParamsThenHeaderThenRows) {

@@ -9,7 +9,7 @@
 namespace {
 
 // CRC of "name:width," over the table; see LayoutPinnedToVersion.
-constexpr uint16_t kLayoutCrc = 33560;
+constexpr uint16_t kLayoutCrc = 57598;
 
 std::vector<uint8_t> encode(const lm::Settings& s) {
   lm::RecordEncoder enc;
@@ -123,7 +123,7 @@ TEST(Record, LayoutPinnedToVersion) {
   }
   uint16_t crc = 0xFFFF;
   for (char c : names) crc = lm::crc16_ccitt(crc, static_cast<uint8_t>(c));
-  EXPECT_EQ(lm::kRecordVersion, 1);
+  EXPECT_EQ(lm::kRecordVersion, 2);
   EXPECT_EQ(crc, kLayoutCrc) << "parameter table changed: bump kRecordVersion and update kLayoutCrc";
 }
 

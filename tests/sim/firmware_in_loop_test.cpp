@@ -74,8 +74,10 @@ TEST_F(FirmwareTest, SteersTowardTheSideThatSeesBlack) {
 // Paper: 3 samples < 20 cm -> DETECT, 2 more -> AVOID: stop 1 s, reverse
 // 0.5 s, turn left 1 s, forward 10 cm; each duration within one tick.
 TEST_F(FirmwareTest, PaperObstacleSequenceAndDurations) {
+  // The paper's manoeuvre: no bypass phases, forward "10 cm" = 0.4 s at PWM 100.
   EXPECT_EQ(board.command("set return_ms 0"), "OK return_ms=0");
   EXPECT_EQ(board.command("set pass_ms 0"), "OK pass_ms=0");
+  EXPECT_EQ(board.command("set forward_ms 400"), "OK forward_ms=400");
   board.start_streaming();
   board.ir.set_mv(kEdgeMv, kWhiteMv);
   board.command("go");
@@ -84,11 +86,11 @@ TEST_F(FirmwareTest, PaperObstacleSequenceAndDurations) {
   set_distance(15);
   board.run_ms(6000);
 
-  // States in order, from the telemetry.
+  // States in order, from the telemetry (rows before `go` took effect are IDLE).
   std::vector<std::string> states;
   for (const auto& r : board.telemetry())
-    if (states.empty() || states.back() != r.row.state) states.push_back(r.row.state);
-  const std::vector<std::string> expected = {"IDLE", "FOLLOW", "DETECT", "AVOID"};
+    if (r.row.state != "IDLE" && (states.empty() || states.back() != r.row.state)) states.push_back(r.row.state);
+  const std::vector<std::string> expected = {"FOLLOW", "DETECT", "AVOID"};
   ASSERT_GE(states.size(), expected.size());
   EXPECT_TRUE(std::equal(expected.begin(), expected.end(), states.begin()));
 
@@ -102,8 +104,9 @@ TEST_F(FirmwareTest, PaperObstacleSequenceAndDurations) {
   EXPECT_NEAR(reverse - brake, 1000, tick);
   EXPECT_NEAR(turn - reverse, 500, tick);
   EXPECT_NEAR(forward - turn, 1000, tick);
-  EXPECT_EQ(board.bridge.command().left, board.bridge.command().right);
-  EXPECT_EQ(board.bridge.command().left, 100);  // avoid_pwm
+  // The obstacle is still there after the forward leg: AVOID starts over (brake).
+  const double again = first_change(forward, [](const lmsim::WheelCommand& c) { return c.brake_left && c.brake_right; });
+  EXPECT_NEAR(again - forward, 400, tick);
 }
 
 TEST_F(FirmwareTest, ObstacleGoneDuringDetectReturnsToFollow) {

@@ -43,11 +43,13 @@ struct Config {
   uint8_t conditional_integration;  // 1: the integrator may shrink but not grow while |u| is limited
   uint8_t base_pwm;           // v_base, 0..255 (paper 150)
   uint8_t onoff_pwm;          // on-off baseline: u = +-onoff_pwm when a sensor sees the line
+  uint8_t turn_slowdown_pct;  // base speed drops by this % of itself at |u| = 255 (0 = paper)
 
   // --- obstacle -----------------------------------------------------------------
   uint16_t obstacle_mm;       // an echo closer than this is "near" (paper 20 cm)
   uint8_t detect_samples;     // near samples in a row for FOLLOW -> DETECT (paper 3)
   uint8_t confirm_samples;    // further near samples for DETECT -> AVOID (paper 2)
+  uint8_t echo_forgive;       // missing echoes in a row that do not break the run (paper 0)
   int16_t temperature_dc;     // air temperature for v(T), 0.1 degC (default 20.0 degC)
 
   // --- AVOID manoeuvre (phases in this order; a 0 ms phase is skipped) ---------

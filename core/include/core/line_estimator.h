@@ -1,8 +1,9 @@
 // Line position from the two TCRT5000 readings.
 //
 // Sign convention (both modes): error e > 0 means the line is LEFT of the
-// robot's centre, e < 0 right of it; |e| <= 0.5, carried as permille
-// (-500..500). This is the paper's e = (S_L - S_R) / 2. To turn toward the line
+// robot's centre, e < 0 right of it, carried as permille: |e| <= 500 while a
+// sensor sees the line (the paper's e in -0.5..0.5); the weighted mode reports
+// +-1000 when the line is lost outside a sensor, one sensor spacing further. This is the paper's e = (S_L - S_R) / 2. To turn toward the line
 // the mixer must then slow the LEFT wheel for e > 0 (v_L = base - u); the paper
 // prints v_L = base + u, which turns away (Config::steer_toward = 0).
 //
@@ -11,12 +12,15 @@
 // Weighted (tuned): each sensor is mapped to 0..1000 between its white and
 //   black means, e = (c_L - c_R)/2. With 3 cm spacing and a 2 cm line both
 //   sensors read white when centred, so a both-white reading is classified
-//   by what came before it: after a sensor saw only the line's inner edge the
-//   line is between the sensors (seen, e = 0); after a sensor was mostly over
-//   the line (c >= 750) it may be on the line's far side, so e holds full
-//   scale toward that side from then on, and both-white means lost (still
-//   holding). A sensor cannot tell the line's near edge from its far edge;
-//   holding full scale turns an outward slip into a recovery instead of a loss.
+//   by where the line came from. A sensor cannot tell the line's near edge
+//   from its far edge, but the order of events can: a line that entered a
+//   sensor from the gap and crossed its middle (c >= 750) is sliding outward:
+//   e holds full scale toward it, and both-white next means lost (still
+//   holding). A line that came back from outside (after a loss) holds full
+//   scale until it has crossed the sensor's middle, then reads as its inner
+//   edge, and both-white next means it is between the sensors again. This
+//   keeps the robot turning toward a line it lost without swinging past it
+//   each time it comes back.
 //   At start (reset) the robot is assumed placed on the line (between); a line
 //   not touched by either sensor for kMaxBetweenSamples counts as lost.
 //
@@ -44,6 +48,8 @@ class LineEstimator {
   static constexpr uint16_t kSeenPermille = 250;  // a sensor this black sees the line
   static constexpr uint16_t kOverPermille = 750;  // a sensor this black was over the line
   static constexpr uint8_t kMaxBetweenSamples = 40;  // 2 s at 20 Hz with the line unseen: lost
+  static constexpr uint16_t kFallPermille = 100;     // a drop this big from the peak: past the middle
+  static constexpr int16_t kLostPermille = 1000;     // error when the line is lost outside a sensor
 
   // Keeps a reference to cal, which must outlive the estimator.
   void configure(LineMode mode, const Calibration& cal);
@@ -59,10 +65,13 @@ class LineEstimator {
   const Calibration* cal_ = nullptr;
   uint32_t scale_l_ = 0;    // blackness_scale of each sensor
   uint32_t scale_r_ = 0;
-  bool tracked_ = false;    // the line is under or between the sensors
-  int8_t last_side_ = 0;    // +1 left, -1 right, 0 centre
-  uint16_t peak_ = 0;       // highest blackness on last_side_ since both-white
-  uint8_t between_ = 0;     // both-white samples in a row while tracked
+  bool tracked_ = false;       // the line is under or between the sensors
+  bool in_contact_ = false;    // a sensor sees it now
+  bool from_outside_ = false;  // this contact began with the line beyond the sensor (after a loss)
+  bool falling_ = false;       // the reading has dropped from its peak in this contact
+  int8_t last_side_ = 0;       // +1 left, -1 right, 0 centre
+  uint16_t peak_ = 0;          // highest blackness in this contact
+  uint8_t between_ = 0;        // both-white samples in a row while tracked
 };
 
 // Calibrated blackness of one reading: 0 at the white mean, 1000 at the black

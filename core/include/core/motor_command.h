@@ -25,6 +25,8 @@ constexpr MotorCommand kBrake{0, 0, true};
 
 // v_L = clip(base + s*u, 0, 255), v_R = clip(base - s*u, 0, 255) with s = -1
 // when steer_toward (e > 0 = line left slows the left wheel), s = +1 as printed.
-MotorCommand mix(uint8_t base_pwm, int16_t u, bool steer_toward);
+// slowdown_pct > 0 lowers base in proportion to |u| (slower in tight turns):
+// base' = base * (1 - slowdown_pct/100 * |u|/255).
+MotorCommand mix(uint8_t base_pwm, int16_t u, bool steer_toward, uint8_t slowdown_pct = 0);
 
 }  // namespace lm
