@@ -78,13 +78,15 @@ class Run {
 
 Run::Run(const TwinOptions& opt)
     : opt_(opt),
-      track_(world::Track::load(opt.track)),
+      track_(opt.track_json.empty() ? world::Track::load(opt.track)
+                                    : world::Track::from_json_text(opt.track_json, "track_json")),
       rng_world_(opt.seed),
       rng_motor_(opt.seed * 4 + 1),
       rng_ir_(opt.seed * 4 + 2),
       rng_sonar_(opt.seed * 4 + 3) {
   if (opt.randomize) wp_.randomize(rng_world_);
   wp_.ir.ambient_mv = opt.ambient_mv;
+  if (opt.tweak_world) opt.tweak_world(wp_);
   robot_ = world::Robot(wp_.robot);
   ir_l_ = world::Tcrt5000(wp_.ir_sensor(0));
   ir_r_ = world::Tcrt5000(wp_.ir_sensor(1));

@@ -25,9 +25,14 @@
 
 namespace lmsim::twin {
 
+namespace world {
+struct WorldParams;
+}
+
 struct TwinOptions {
   std::string elf;
   std::string track = "paper";   // built-in name or JSON file
+  std::string track_json;        // if set: the track itself, as JSON text (overrides track)
   std::string config = "tuned";  // preset or JSON file (run_config.h)
   int base_pwm = -1;             // > 0: `set base_pwm`
   std::string controller;        // "pid" / "onoff": `set controller`
@@ -41,6 +46,9 @@ struct TwinOptions {
   bool calibrate = true;
   double camera_hz = 240;
   bool keep_trace = true;        // samples and serial lines for pictures/CSV
+  // Called after the per-trial draw, before the robot is built: change any
+  // model parameter (sonar dropout rate, sensor noise, motor lag...).
+  std::function<void(world::WorldParams&)> tweak_world;
   std::function<void(double progress_fraction, double sim_time_s)> on_progress;  // about once per simulated second
 };
 
