@@ -23,11 +23,11 @@
 #include "sim/stats.h"
 #include "sim/twin/power.h"
 
-namespace lmsim::twin {
-
-namespace world {
+namespace lmsim::world {
 struct WorldParams;
 }
+
+namespace lmsim::twin {
 
 struct TwinOptions {
   std::string elf;
