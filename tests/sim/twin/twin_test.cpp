@@ -1,0 +1,107 @@
+// Closed-loop scenarios: the real firmware ELF drives the digital twin.
+#include "sim/twin/twin.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+namespace {
+
+lmsim::twin::TwinOptions options(const std::string& track) {
+  lmsim::twin::TwinOptions o;
+  o.elf = LM_FIRMWARE_ELF;
+  o.track = track;
+  o.keep_trace = false;
+  return o;
+}
+
+bool visited(const lmsim::twin::TwinResult& r, const std::string& state) {
+  return std::any_of(r.states.begin(), r.states.end(), [&](const auto& s) { return s.state == state; });
+}
+
+TEST(Twin, DefaultConfigurationCompletesThePaperTrack) {
+  const lmsim::twin::TwinResult r = lmsim::twin::run_twin(options("paper"));
+  EXPECT_TRUE(r.completed) << r.end_reason << " at " << r.progress_cm << " cm";
+  EXPECT_LT(r.tracking.mean, 1.5);
+  EXPECT_LT(r.tracking.max, 8.0);
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  EXPECT_TRUE(r.obstacles[0].met);
+  EXPECT_TRUE(r.obstacles[0].detected);
+  EXPECT_TRUE(r.obstacles[0].avoided) << "passed it without touching and followed the line again";
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_TRUE(visited(r, "AVOID"));
+  EXPECT_TRUE(visited(r, "RECOVER"));
+  EXPECT_GT(r.avg_current_ma, 380);
+  EXPECT_LT(r.avg_current_ma, 520);
+  std::cout << "[ twin ] paper track: error mean " << r.tracking.mean << " max " << r.tracking.max << " cm, "
+            << r.realtime_factor << "x real time\n";
+}
+
+TEST(Twin, DefaultConfigurationTakesFifteenCentimetreCurvesAndAnSTurn) {
+  const lmsim::twin::TwinResult r = lmsim::twin::run_twin(options("curves15"));
+  EXPECT_TRUE(r.completed) << r.end_reason << " at " << r.progress_cm << " cm";
+  EXPECT_LE(r.line_lost_events, 1) << "a 15 cm curve at 0.4 m/s may throw it off once; it must find the line again";
+  EXPECT_LT(r.tracking.mean, 1.5);
+}
+
+TEST(Twin, ObstacleIsDetectedAvoidedAndTheLineReacquired) {
+  const lmsim::twin::TwinResult r = lmsim::twin::run_twin(options("obstacle"));
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  const lmsim::twin::ObstacleReport& o = r.obstacles[0];
+  EXPECT_TRUE(o.detected);
+  EXPECT_TRUE(o.avoided);
+  EXPECT_GT(o.avoid_t_s, o.detect_t_s);
+  EXPECT_GT(o.passed_t_s, o.avoid_t_s);
+  // The state sequence around it: DETECT, AVOID, RECOVER, then FOLLOW again.
+  std::vector<std::string> seq;
+  for (const auto& s : r.states) seq.push_back(s.state);
+  auto it = std::find(seq.begin(), seq.end(), "DETECT");
+  ASSERT_NE(it, seq.end());
+  const std::vector<std::string> expect = {"DETECT", "AVOID", "RECOVER", "FOLLOW"};
+  EXPECT_TRUE(std::equal(expect.begin(), expect.end(), it)) << "got " << testing::PrintToString(seq);
+  EXPECT_TRUE(r.completed) << r.end_reason;
+}
+
+// Out of reach: started 30 cm beside the line the firmware cannot see it. It
+// must end in SEARCH and then stop cleanly (tuned: 20 s search timeout).
+TEST(Twin, StartedFarFromTheLineSearchesThenStopsCleanly) {
+  lmsim::twin::TwinOptions o = options("straight");
+  o.start_lateral_cm = 30;
+  const lmsim::twin::TwinResult r = lmsim::twin::run_twin(o);
+  EXPECT_FALSE(r.completed);
+  EXPECT_TRUE(visited(r, "SEARCH"));
+  EXPECT_NE(r.end_reason.find("gave up"), std::string::npos) << r.end_reason;
+  EXPECT_EQ(r.resets, 0);
+  EXPECT_GE(r.state_time_s.at("SEARCH"), 19.0);
+}
+
+TEST(Twin, SameSeedSameRun) {
+  lmsim::twin::TwinOptions o = options("curves15");
+  o.randomize = true;
+  o.seed = 7;
+  const lmsim::twin::TwinResult a = lmsim::twin::run_twin(o);
+  const lmsim::twin::TwinResult b = lmsim::twin::run_twin(o);
+  EXPECT_EQ(a.progress_cm, b.progress_cm);
+  EXPECT_EQ(a.tracking.mean, b.tracking.mean);
+  EXPECT_EQ(a.tracking.max, b.tracking.max);
+  EXPECT_EQ(a.telemetry_rows, b.telemetry_rows);
+  ASSERT_EQ(a.states.size(), b.states.size());
+  for (size_t i = 0; i < a.states.size(); ++i) EXPECT_EQ(a.states[i].t_s, b.states[i].t_s);
+  o.seed = 8;
+  const lmsim::twin::TwinResult c = lmsim::twin::run_twin(o);
+  EXPECT_NE(a.tracking.mean, c.tracking.mean) << "another seed draws another robot";
+}
+
+TEST(Twin, BadTrackFailsWithTheKey) {
+  lmsim::twin::TwinOptions o = options("paper");
+  o.track_json = R"({"segments": [{"type": "arc", "radius_cm": -5, "angle_deg": 90}]})";
+  try {
+    lmsim::twin::run_twin(o);
+    FAIL() << "accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("segments[0].radius_cm"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
