@@ -13,7 +13,7 @@ if(LM_AVR)
 
   add_executable(linemaster main.cpp board_avr.cpp)
   target_link_libraries(linemaster PRIVATE lm_app lm_hal lm_avr_mcu lm_warnings)
-  lm_avr_firmware(linemaster FLASH_BUDGET 24576 RAM_BUDGET 1024)
+  lm_avr_firmware(linemaster FLASH_BUDGET 24576 RAM_BUDGET 512)
 else()
   add_library(lm_app_sanitized STATIC ${LM_APP_SOURCES})
   target_include_directories(lm_app_sanitized PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,35 +13,16 @@ namespace {
 
 App* g_saving = nullptr;  // the App whose record the EEPROM writer is pulling
 
-LM_FLASH_STRING(kHelp, "help status params get set cal save load defaults go stop stream reset test");
-LM_FLASH_STRING(kUsageCal, "usage: cal [white|black|reset]");
-LM_FLASH_STRING(kUsageStream, "usage: stream on|off");
-LM_FLASH_STRING(kUsageDefaults, "usage: defaults [tuned|paper]");
 LM_FLASH_STRING(kBusySaving, "busy: saving");
 LM_FLASH_STRING(kBusyCal, "busy: calibrating");
 LM_FLASH_STRING(kUnknownParam, "unknown param '");
 LM_FLASH_STRING(kTryParams, "' (try params)");
 
 // Commands and words, matched by name.
-LM_FLASH_STRING(cHelp, "help");
-LM_FLASH_STRING(cStatus, "status");
-LM_FLASH_STRING(cParams, "params");
-LM_FLASH_STRING(cGet, "get");
-LM_FLASH_STRING(cSet, "set");
-LM_FLASH_STRING(cCal, "cal");
-LM_FLASH_STRING(cSave, "save");
-LM_FLASH_STRING(cLoad, "load");
-LM_FLASH_STRING(cDefaults, "defaults");
-LM_FLASH_STRING(cGo, "go");
-LM_FLASH_STRING(cStop, "stop");
-LM_FLASH_STRING(cStream, "stream");
-LM_FLASH_STRING(cReset, "reset");
-LM_FLASH_STRING(cTest, "test");
 LM_FLASH_STRING(wOn, "on");
 LM_FLASH_STRING(wOff, "off");
 LM_FLASH_STRING(wWhite, "white");
 LM_FLASH_STRING(wBlack, "black");
-LM_FLASH_STRING(wHang, "hang");
 LM_FLASH_STRING(wTuned, "tuned");
 LM_FLASH_STRING(wPaper, "paper");
 
@@ -178,10 +159,53 @@ void App::poll() {
   }
 }
 
+// Every command as its usage line; the first word is its name, the numbers
+// of arguments it takes are in kArgs. help lists the names.
+enum Cmd : uint8_t { kCmdHelp, kCmdStatus, kCmdParams, kCmdGet, kCmdSet, kCmdCal, kCmdSave, kCmdLoad, kCmdDefaults,
+                     kCmdGo, kCmdStop, kCmdStream, kCmdReset, kCmdTest, kCmdCount };
+LM_FLASH_STRING(kUsages,
+                "help\0status\0params\0get NAME\0set NAME VALUE\0cal [white|black|reset]\0save\0load\0"
+                "defaults [tuned|paper]\0go\0stop\0stream on|off\0reset\0test hang\0");
+static const uint8_t kArgs[kCmdCount] LM_FLASH = {0x00, 0x00, 0x00, 0x11, 0x22, 0x01, 0x00, 0x00,
+                                                  0x01, 0x00, 0x00, 0x11, 0x00, 0x11};  // min << 4 | max
+
+// The usage line of command i (a flash pointer).
+static const char* usage_of(uint8_t i) {
+  const char* p = kUsages;
+  while (i--) {
+    while (lm_flash_byte(p)) ++p;
+    ++p;
+  }
+  return p;
+}
+
+// "ERR usage: <usage line of command c>".
+static void usage(uint8_t c) {
+  char buf[App::kReplyRoom];
+  Text t(buf, sizeof buf);
+  t.put_flash(LM_F("ERR usage: ")).put_flash(usage_of(c));
+  send(t);
+}
+
+// Index of the command whose name is word, or kCmdCount.
+static uint8_t find_command(const char* word) {
+  for (uint8_t i = 0; i < kCmdCount; ++i) {
+    const char* u = usage_of(i);
+    const char* w = word;
+    while (*w && static_cast<char>(lm_flash_byte(u)) == *w) {
+      ++u;
+      ++w;
+    }
+    const char end = static_cast<char>(lm_flash_byte(u));
+    if (*w == '\0' && (end == '\0' || end == ' ')) return i;
+  }
+  return kCmdCount;
+}
+
 void App::run_line() {
   char buf[kReplyRoom];
   Text t(buf, sizeof buf);
-  if (line_kind_ == LineReader::Result::TooLong) return reply(false, LM_F("line too long (max 48 characters)"));
+  if (line_kind_ == LineReader::Result::TooLong) return reply(false, LM_F("line too long (max 40 characters)"));
   if (line_kind_ == LineReader::Result::BadByte) {
     t.put_flash(LM_F("ERR bad byte 0x")).put_hex16(reader_.bad_byte()).put_flash(LM_F(" in line; ignored"));
     return send(t);
@@ -189,63 +213,54 @@ void App::run_line() {
   char* words[3] = {nullptr, nullptr, nullptr};
   const uint8_t n = split(reader_.line_buffer(), words);
   if (n == 0) return;
-  const char* cmd = words[0];
-  const char* a1 = n > 1 ? words[1] : nullptr;
-  const char* a2 = n > 2 ? words[2] : nullptr;
-  const bool too_many = n > 3;
-  const bool no_args = n == 1;
-
-  if (text_equal_flash(cmd, cHelp) && no_args) return reply(true, kHelp);
-  if (text_equal_flash(cmd, cStatus) && no_args) return cmd_status();
-  if (text_equal_flash(cmd, cParams) && no_args) {
-    t.put_flash(LM_F("OK params ")).put_u32(param_count());
-    send(t);
-    job_ = Job::Params;
-    job_index_ = 0;
-    return;
+  const uint8_t c = find_command(words[0]);
+  if (c == kCmdCount) {
+    t.put_flash(LM_F("ERR unknown command '")).put(words[0]).put_flash(LM_F("' (try help)"));
+    return send(t);
   }
-  if (text_equal_flash(cmd, cGet)) {
-    if (!a1 || a2) return reply(false, LM_F("usage: get NAME"));
-    return cmd_get(a1);
+  const uint8_t args = static_cast<uint8_t>(n - 1);
+  const uint8_t range = lm_flash_byte(&kArgs[c]);
+  if (args < (range >> 4) || args > (range & 0x0F)) return usage(c);
+  const char* a1 = words[1];
+  const char* a2 = words[2];
+  switch (c) {
+    case kCmdHelp:
+      t.put_flash(LM_F("OK"));
+      for (uint8_t i = 0; i < kCmdCount; ++i) {
+        t.put(' ');
+        for (const char* u = usage_of(i); lm_flash_byte(u) > ' '; ++u) t.put(static_cast<char>(lm_flash_byte(u)));
+      }
+      return send(t);
+    case kCmdStatus: return cmd_status();
+    case kCmdParams:
+      t.put_flash(LM_F("OK params ")).put_u32(param_count());
+      send(t);
+      job_ = Job::Params;
+      job_index_ = 0;
+      return;
+    case kCmdGet: return cmd_get(a1);
+    case kCmdSet: return cmd_set(a1, a2);
+    case kCmdCal: return cmd_cal(a1);
+    case kCmdSave: return cmd_save();
+    case kCmdLoad: return cmd_load();
+    case kCmdDefaults: return cmd_defaults(a1);
+    case kCmdGo:
+      if (cal_phase_ != CalPhase::Idle) return reply(false, kBusyCal);
+      pilot_.start();
+      return reply(true, LM_F("go"));
+    case kCmdStop:
+      pilot_.stop();
+      return reply(true, LM_F("stop"));
+    case kCmdStream: return cmd_stream(a1);
+    case kCmdReset:
+      reset_requested_ = true;
+      return reply(true, LM_F("reset"));
+    case kCmdTest:
+      if (!text_equal_flash(a1, LM_F("hang"))) break;
+      hang_requested_ = true;
+      return reply(true, LM_F("hang: the watchdog resets in 250 ms"));
   }
-  if (text_equal_flash(cmd, cSet)) {
-    if (!a1 || !a2 || too_many) return reply(false, LM_F("usage: set NAME VALUE"));
-    return cmd_set(a1, a2);
-  }
-  if (text_equal_flash(cmd, cCal)) {
-    if (a2) return reply(false, kUsageCal);
-    return cmd_cal(a1);
-  }
-  if (text_equal_flash(cmd, cSave) && no_args) return cmd_save();
-  if (text_equal_flash(cmd, cLoad) && no_args) return cmd_load();
-  if (text_equal_flash(cmd, cDefaults)) {
-    if (a2) return reply(false, kUsageDefaults);
-    return cmd_defaults(a1);
-  }
-  if (text_equal_flash(cmd, cGo) && no_args) {
-    if (cal_phase_ != CalPhase::Idle) return reply(false, kBusyCal);
-    pilot_.start();
-    return reply(true, cGo);
-  }
-  if (text_equal_flash(cmd, cStop) && no_args) {
-    pilot_.stop();
-    return reply(true, cStop);
-  }
-  if (text_equal_flash(cmd, cStream)) {
-    if (!a1 || a2) return reply(false, kUsageStream);
-    return cmd_stream(a1);
-  }
-  if (text_equal_flash(cmd, cReset) && no_args) {
-    reset_requested_ = true;
-    return reply(true, cReset);
-  }
-  if (text_equal_flash(cmd, cTest)) {
-    if (!a1 || a2 || !text_equal_flash(a1, wHang)) return reply(false, LM_F("usage: test hang"));
-    hang_requested_ = true;
-    return reply(true, LM_F("hang: the watchdog resets in 250 ms"));
-  }
-  t.put_flash(LM_F("ERR unknown command '")).put(cmd).put_flash(LM_F("' (try help)"));
-  send(t);
+  usage(c);
 }
 
 bool App::busy_reply() {
@@ -266,11 +281,10 @@ void App::cmd_status() {
   char buf[kReplyRoom];
   Text t(buf, sizeof buf);
   t.put_flash(LM_F("OK state=")).put_flash(state_flash_name(pilot_.fsm().state(), pilot_.running()));
-  t.put_flash(LM_F(" t=")).put_u32(now_ms_);
   t.put_flash(LM_F(" ee=")).put_flash(load_result_flash_name(last_load_));
   t.put_flash(LM_F(" cal=")).put_flash(cal_source_name(static_cast<uint8_t>(cal_source_)));
-  t.put_flash(LM_F(" save=")).put(saving_ ? '1' : '0');
-  t.put_flash(LM_F(" stream=")).put(streaming_ ? '1' : '0');
+  if (saving_) t.put_flash(LM_F(" saving"));
+  if (streaming_) t.put_flash(LM_F(" streaming"));
   t.put_flash(LM_F(" drops=")).put_u32(drops_);
   board::append_status(t);
   send(t);
@@ -350,7 +364,7 @@ void App::cmd_cal(const char* arg) {
     apply_settings();
     return reply(true, LM_F("cal reset to built-in levels"));
   }
-  reply(false, kUsageCal);
+  usage(kCmdCal);
 }
 
 void App::finish_cal_white() {
@@ -434,7 +448,7 @@ void App::cmd_load() {
 void App::cmd_defaults(const char* arg) {
   if (busy_reply()) return;
   const bool paper = arg && text_equal_flash(arg, wPaper);
-  if (arg && !paper && !text_equal_flash(arg, wTuned)) return reply(false, kUsageDefaults);
+  if (arg && !paper && !text_equal_flash(arg, wTuned)) return usage(kCmdDefaults);
   settings_.config = paper ? paper_config() : tuned_config();
   apply_settings();
   reply(true, paper ? LM_F("defaults paper (calibration kept; save to keep)")
@@ -453,7 +467,7 @@ void App::cmd_stream(const char* arg) {
     if (job_ == Job::StreamDump) job_ = Job::None;
     return reply(true, LM_F("stream off"));
   }
-  reply(false, kUsageStream);
+  usage(kCmdStream);
 }
 
 // ---------------------------------------------------------------- tick

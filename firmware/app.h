@@ -30,7 +30,7 @@ constexpr uint8_t kResetWatchdog = 1 << 3;
 
 class App {
  public:
-  static constexpr uint8_t kReplyRoom = 120;  // TX room a command needs before it runs; longest reply
+  static constexpr uint8_t kReplyRoom = 95;  // TX room a command needs before it runs; longest reply
 
   void boot(uint8_t reset_flags);
   // Feed received bytes only while this is true: a completed line waits in

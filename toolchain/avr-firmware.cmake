@@ -4,7 +4,8 @@
 add_library(lm_avr_mcu INTERFACE)
 # Size flags, measured on linemaster.elf (docs/size.md): link-time optimisation
 # and shared prologues/epilogues (-mcall-prologues) are the big ones.
-set(LM_AVR_SIZE_FLAGS -Os -flto -mcall-prologues -fno-inline-small-functions -mrelax)
+set(LM_AVR_SIZE_FLAGS -Os -flto -mcall-prologues -fno-inline-small-functions -mrelax
+                      -fno-tree-switch-conversion)  # switch tables would live in SRAM
 target_compile_options(lm_avr_mcu INTERFACE
   -mmcu=atmega328p ${LM_AVR_SIZE_FLAGS}
   -ffunction-sections -fdata-sections

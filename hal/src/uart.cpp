@@ -7,8 +7,7 @@
 namespace hal {
 namespace {
 
-static_assert((kUartRxSize & (kUartRxSize - 1)) == 0, "RX size must be a power of two");
-static_assert((kUartTxSize & (kUartTxSize - 1)) == 0, "TX size must be a power of two");
+inline uint8_t next(uint8_t i, uint8_t size) { return static_cast<uint8_t>(i + 1 == size ? 0 : i + 1); }
 
 uint8_t rx_[kUartRxSize];
 volatile uint8_t rx_head_, rx_tail_;
@@ -29,13 +28,16 @@ bool uart_read(uint8_t* c) {
   const uint8_t tail = rx_tail_;
   if (tail == rx_head_) return false;
   *c = rx_[tail];
-  rx_tail_ = static_cast<uint8_t>((tail + 1) & (kUartRxSize - 1));
+  rx_tail_ = next(tail, kUartRxSize);
   return true;
 }
 
 uint8_t uart_tx_room() {
   uint8_t used;
-  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { used = static_cast<uint8_t>((tx_head_ - tx_tail_) & (kUartTxSize - 1)); }
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+    const uint8_t head = tx_head_, tail = tx_tail_;
+    used = static_cast<uint8_t>(head >= tail ? head - tail : kUartTxSize - tail + head);
+  }
   return static_cast<uint8_t>(kUartTxSize - 1 - used);
 }
 
@@ -44,7 +46,7 @@ bool uart_write(const char* s, uint8_t n) {
   uint8_t head = tx_head_;
   for (uint8_t i = 0; i < n; ++i) {
     tx_[head] = static_cast<uint8_t>(s[i]);
-    head = static_cast<uint8_t>((head + 1) & (kUartTxSize - 1));
+    head = next(head, kUartTxSize);
   }
   tx_head_ = head;
   UCSR0A = static_cast<uint8_t>(UCSR0A | _BV(TXC0));  // clear TX complete (write 1)
@@ -64,13 +66,13 @@ uint16_t uart_rx_overruns() {
 
 ISR(USART_RX_vect) {
   const uint8_t c = UDR0;
-  const uint8_t next = static_cast<uint8_t>((rx_head_ + 1) & (kUartRxSize - 1));
-  if (next == rx_tail_) {
+  const uint8_t n = next(rx_head_, kUartRxSize);
+  if (n == rx_tail_) {
     rx_overruns_ = rx_overruns_ + 1;
     return;
   }
   rx_[rx_head_] = c;
-  rx_head_ = next;
+  rx_head_ = n;
 }
 
 ISR(USART_UDRE_vect) {
@@ -80,7 +82,7 @@ ISR(USART_UDRE_vect) {
     return;
   }
   UDR0 = tx_[tail];
-  tx_tail_ = static_cast<uint8_t>((tail + 1) & (kUartTxSize - 1));
+  tx_tail_ = next(tail, kUartTxSize);
 }
 
 }  // namespace hal

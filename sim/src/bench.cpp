@@ -92,11 +92,14 @@ BenchReport run_bench(const BenchOptions& opt) {
   r.latency_mean_ms = sum / lat.size();
   r.latency_min_ms = *std::min_element(lat.begin(), lat.end());
   r.latency_max_ms = *std::max_element(lat.begin(), lat.end());
-  // Floor: the 5th near sample's ping starts 4 periods after the first at best,
-  // its echo takes the module's delay plus the round trip, and the ADC burst
-  // (~1 ms) precedes the tick's motor write.
+  // Floor, at the best phase: the 5th near sample's ping starts 4 ping periods
+  // after the first, its echo takes the module's delay plus the round trip,
+  // the next tick consumes it, and the ADC burst (~1 ms) precedes the motor
+  // write. With equal periods pings start on the tick itself, so each sample
+  // waits for the following tick: 5 ticks in all.
   const double echo_ms = (Hcsr04::kEchoDelayUs + 2 * 0.15 / Hcsr04::speed_of_sound_m_s(20) * 1e6) / 1000.0;
-  r.latency_floor_ms = (r.samples_to_avoid - 1) * opt.ping_ms + echo_ms + 1.1;
+  r.latency_floor_ms = opt.ping_ms == r.tick_ms ? r.samples_to_avoid * r.tick_ms + 1.1
+                                                : (r.samples_to_avoid - 1) * opt.ping_ms + echo_ms + 1.1;
 
   // Memory: painted SRAM from the end of .bss up to the deepest stack use.
   r.firmware_status = b.command("status");
@@ -130,7 +133,8 @@ void print_bench_table(std::ostream& out, const BenchReport& r) {
   row("CPU awake, ISRs included [%]", fmt("%.2f (streaming %.2f)", r.awake_pct, r.stream_awake_pct));
   row("obstacle at 15 cm -> brake, mean [ms]", fmt("%.1f  (min %.1f, max %.1f", r.latency_mean_ms, r.latency_min_ms,
                                                   r.latency_max_ms) + fmt(", %.0f trials)", r.latency_trials));
-  row("  floor: (5-1) x ping + echo + ADC [ms]", fmt("%.1f", r.latency_floor_ms));
+  row(r.ping_ms == r.tick_ms ? "  floor: 5 ticks + ADC burst [ms]" : "  floor: 4 pings + echo + ADC burst [ms]",
+      fmt("%.1f", r.latency_floor_ms));
   row("simulation speed [x real time]", fmt("%.1f", r.realtime_factor));
   row("static RAM (.data + .bss) [bytes]", std::to_string(r.static_ram_bytes));
   row("stack high-water mark [bytes]", std::to_string(r.stack_used_bytes));

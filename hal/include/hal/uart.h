@@ -16,8 +16,10 @@
 
 namespace hal {
 
-constexpr uint8_t kUartRxSize = 32;   // powers of two
-constexpr uint8_t kUartTxSize = 128;
+// RX: the main loop drains it at every wake-up (at least 1 kHz); 11.5 bytes
+// arrive per ms. TX: the longest telemetry row or reply (< 96 bytes) must fit whole.
+constexpr uint8_t kUartRxSize = 16;
+constexpr uint8_t kUartTxSize = 96;
 
 void uart_init();
 bool uart_read(uint8_t* c);

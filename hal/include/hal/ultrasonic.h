@@ -27,7 +27,9 @@ struct Echo {
   uint16_t width_us;
 };
 
-constexpr uint8_t kEchoPerTick = 4;
+// Pings reported per tick; with a ping period under a third of the tick period
+// the pings beyond the third are dropped (ping_ms >= 20, tick_ms 50 by default).
+constexpr uint8_t kEchoPerTick = 3;
 
 void ultrasonic_init(uint16_t period_ms);
 void ultrasonic_set_period(uint16_t period_ms);
