@@ -55,23 +55,24 @@ void put_sensor_cal(Text& t, const SensorCal& c) {
 
 // "OK " / "ERR " then flash text.
 void reply(bool ok, const char* flash_text) {
-  char buf[App::kReplyRoom];
+  char buf[App::kReplyMax];
   Text t(buf, sizeof buf);
   t.put_flash(ok ? LM_F("OK ") : LM_F("ERR ")).put_flash(flash_text).end_line();
-  board::serial_write(t.c_str(), t.size());
+  board::serial_write_wait(t.c_str(), t.size());
 }
 
 void note(const char* flash_text) {
-  char buf[App::kReplyRoom];
+  char buf[App::kReplyMax];
   Text t(buf, sizeof buf);
   t.put_flash(flash_text).end_line();
-  board::serial_write(t.c_str(), t.size());
+  board::serial_write_wait(t.c_str(), t.size());
 }
 
-// Writes the line; one that overflowed its buffer goes out truncated, never not at all.
+// Writes the line, waiting for the UART if need be; one that overflowed its
+// buffer goes out truncated, never not at all.
 void send(Text& t) {
   t.end_line();
-  board::serial_write(t.c_str(), t.size());
+  board::serial_write_wait(t.c_str(), t.size());
 }
 
 const char* cal_source_name(uint8_t source) {
@@ -96,7 +97,7 @@ void App::boot(uint8_t reset_flags) {
   cal_source_ = last_load_ == LoadResult::Ok ? CalSource::Eeprom : CalSource::Default;
   apply_settings();
 
-  char buf[kReplyRoom];
+  char buf[kReplyMax];
   Text t(buf, sizeof buf);
   t.put_flash(LM_F("# LineMaster 0.1.0 reset="));
   put_reset_flags(t, reset_flags);
@@ -122,12 +123,12 @@ void App::poll() {
   if (saving_ && !board::eeprom_busy()) {
     saving_ = false;
     g_saving = nullptr;
-    char buf[kReplyRoom];
+    char buf[kReplyMax];
     Text t(buf, sizeof buf);
     t.put_flash(LM_F("OK saved ")).put_u32(record_size()).put_flash(LM_F(" B crc=")).put_hex16(encoder_.crc());
     send(t);
   }
-  if (line_kind_ != LineReader::Result::None && board::serial_room() >= kReplyRoom) {
+  if (line_kind_ != LineReader::Result::None && board::serial_room() >= kRunRoom) {
     run_line();
     line_kind_ = LineReader::Result::None;
   }
@@ -152,7 +153,7 @@ void App::poll() {
       char header[96];
       Text h(header, sizeof header);
       telemetry_header(h);
-      if (!board::serial_write(h.c_str(), h.size())) break;
+      if (!board::serial_write_wait(h.c_str(), h.size())) break;
       streaming_ = true;
     }
     job_ = Job::None;
@@ -181,7 +182,7 @@ static const char* usage_of(uint8_t i) {
 
 // "ERR usage: <usage line of command c>".
 static void usage(uint8_t c) {
-  char buf[App::kReplyRoom];
+  char buf[App::kReplyMax];
   Text t(buf, sizeof buf);
   t.put_flash(LM_F("ERR usage: ")).put_flash(usage_of(c));
   send(t);
@@ -203,11 +204,11 @@ static uint8_t find_command(const char* word) {
 }
 
 void App::run_line() {
-  char buf[kReplyRoom];
+  char buf[kReplyMax];
   Text t(buf, sizeof buf);
-  if (line_kind_ == LineReader::Result::TooLong) return reply(false, LM_F("line too long (max 40 characters)"));
+  if (line_kind_ == LineReader::Result::TooLong) return reply(false, LM_F("line too long (max 32 characters)"));
   if (line_kind_ == LineReader::Result::BadByte) {
-    t.put_flash(LM_F("ERR bad byte 0x")).put_hex16(reader_.bad_byte()).put_flash(LM_F(" in line; ignored"));
+    t.put_flash(LM_F("ERR bad byte 0x")).put_hex8(reader_.bad_byte()).put_flash(LM_F(" in line; ignored"));
     return send(t);
   }
   char* words[3] = {nullptr, nullptr, nullptr};
@@ -278,7 +279,7 @@ bool App::busy_reply() {
 // ---------------------------------------------------------------- commands
 
 void App::cmd_status() {
-  char buf[kReplyRoom];
+  char buf[kReplyMax + 32];  // the longest reply: every field at its widest
   Text t(buf, sizeof buf);
   t.put_flash(LM_F("OK state=")).put_flash(state_flash_name(pilot_.fsm().state(), pilot_.running()));
   t.put_flash(LM_F(" ee=")).put_flash(load_result_flash_name(last_load_));
@@ -292,7 +293,7 @@ void App::cmd_status() {
 
 void App::cmd_get(const char* name) {
   const int8_t i = param_find(name);
-  char buf[kReplyRoom];
+  char buf[kReplyMax];
   Text t(buf, sizeof buf);
   if (i < 0) {
     t.put_flash(LM_F("ERR ")).put_flash(kUnknownParam).put(name).put_flash(kTryParams);
@@ -305,7 +306,7 @@ void App::cmd_get(const char* name) {
 
 void App::cmd_set(const char* name, const char* value) {
   const int8_t i = param_find(name);
-  char buf[kReplyRoom];
+  char buf[kReplyMax];
   Text t(buf, sizeof buf);
   if (i < 0) {
     t.put_flash(LM_F("ERR ")).put_flash(kUnknownParam).put(name).put_flash(kTryParams);
@@ -336,7 +337,7 @@ void App::cmd_set(const char* name, const char* value) {
 }
 
 void App::cmd_cal(const char* arg) {
-  char buf[kReplyRoom];
+  char buf[kReplyMax];
   Text t(buf, sizeof buf);
   if (!arg) {
     t.put_flash(LM_F("OK cal l="));
@@ -355,6 +356,7 @@ void App::cmd_cal(const char* arg) {
   }
   if (text_equal_flash(arg, wBlack)) {
     if (calibrator_.white_count() < CalLimits{}.samples) return reply(false, LM_F("cal: run 'cal white' first"));
+    calibrator_.reset_black();  // a repeat after a failure measures afresh
     cal_phase_ = CalPhase::Black;
     return;
   }
@@ -369,7 +371,7 @@ void App::cmd_cal(const char* arg) {
 
 void App::finish_cal_white() {
   cal_phase_ = CalPhase::Idle;
-  char buf[kReplyRoom];
+  char buf[kReplyMax];
   Text t(buf, sizeof buf);
   t.put_flash(LM_F("OK cal white l=")).put_u32(calibrator_.white(0).mean());
   t.put_flash(LM_F(" sd=")).put_fixed(calibrator_.white(0).sigma_x10(), 1);
@@ -383,7 +385,7 @@ void App::finish_cal_black() {
   const CalLimits limits;
   Calibration result = settings_.cal;
   const CalCheck check = calibrator_.verify(limits, &result);
-  char buf[kReplyRoom];
+  char buf[kReplyMax];
   Text t(buf, sizeof buf);
   if (check.status == CalStatus::Ok) {
     settings_.cal = result;
@@ -407,7 +409,8 @@ void App::finish_cal_black() {
   } else {
     t.put_flash(LM_F(" white=")).put_u32(calibrator_.white(s).mean());
     t.put_flash(LM_F(" black=")).put_u32(calibrator_.black(s).mean());
-    t.put_flash(LM_F(" (need black-white >= ")).put_u32(limits.min_contrast_lsb).put(')');
+    if (check.status == CalStatus::Inverted) t.put_flash(LM_F(" (black must read higher)"));
+    else t.put_flash(LM_F(" (need black-white >= ")).put_u32(limits.min_contrast_lsb).put(')');
   }
   t.put_flash(LM_F("; unchanged"));
   send(t);
@@ -432,7 +435,7 @@ void App::cmd_load() {
   const uint16_t n = record_size();
   board::eeprom_read(0, bytes, n);
   const LoadResult r = record_decode(bytes, n, &settings_);
-  char buf[kReplyRoom];
+  char buf[kReplyMax];
   Text t(buf, sizeof buf);
   if (r == LoadResult::Ok) {
     last_load_ = r;

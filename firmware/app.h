@@ -30,7 +30,8 @@ constexpr uint8_t kResetWatchdog = 1 << 3;
 
 class App {
  public:
-  static constexpr uint8_t kReplyRoom = 95;  // TX room a command needs before it runs; longest reply
+  static constexpr uint8_t kRunRoom = 48;   // TX room before a command runs (longer replies wait for the UART)
+  static constexpr uint8_t kReplyMax = 96;  // longest reply line but `status` (stack buffers)
 
   void boot(uint8_t reset_flags);
   // Feed received bytes only while this is true: a completed line waits in

@@ -9,7 +9,10 @@
 namespace board {
 
 uint8_t serial_room();                               // free bytes in the TX buffer
-bool serial_write(const char* s, uint8_t n);          // all or nothing, never blocks
+bool serial_write(const char* s, uint8_t n);          // all or nothing, never blocks (telemetry)
+// Replies: writes all n bytes, waiting for the UART to drain as needed (at most
+// ~n * 87 us); false only if the UART stops draining.
+bool serial_write_wait(const char* s, uint8_t n);
 void eeprom_read(uint16_t addr, uint8_t* dst, uint16_t n);
 bool eeprom_write(uint16_t addr, uint16_t n, uint8_t (*next_byte)(uint16_t));  // background
 bool eeprom_busy();

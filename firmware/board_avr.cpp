@@ -13,6 +13,23 @@ namespace board {
 
 uint8_t serial_room() { return hal::uart_tx_room(); }
 bool serial_write(const char* s, uint8_t n) { return hal::uart_write(s, n); }
+
+bool serial_write_wait(const char* s, uint8_t n) {
+  const uint32_t start = hal::millis();
+  while (n > 0) {
+    uint8_t room = hal::uart_tx_room();
+    if (room > n) room = n;
+    if (room > 0 && hal::uart_write(s, room)) {
+      s += room;
+      n = static_cast<uint8_t>(n - room);
+    } else if (hal::millis() - start > 50) {
+      return false;  // nothing drains: give up rather than hang the loop
+    } else {
+      hal::sleep_idle();  // the UDRE interrupt wakes us
+    }
+  }
+  return true;
+}
 void eeprom_read(uint16_t addr, uint8_t* dst, uint16_t n) { hal::eeprom_read(addr, dst, n); }
 bool eeprom_write(uint16_t addr, uint16_t n, uint8_t (*next_byte)(uint16_t)) {
   return hal::eeprom_write_async(addr, n, next_byte);

@@ -16,7 +16,7 @@ namespace lm {
 
 class LineReader {
  public:
-  static constexpr uint8_t kMaxLine = 40;  // the longest command is ~25 characters
+  static constexpr uint8_t kMaxLine = 32;  // the longest command is ~25 characters
   enum class Result : uint8_t { None = 0, Line, TooLong, BadByte };
 
   Result feed(uint8_t c);

@@ -73,10 +73,11 @@ int main() {
 
   for (;;) {
     serve_serial();
-    if (hal::tick_take()) {
-      control_tick();
-      if (!app.hang_requested()) hal::watchdog_feed();
-    }
+    if (hal::tick_take()) control_tick();
+    // Fed on every pass of the loop (it wakes at least every millisecond), so
+    // any tick period up to the 1000 ms maximum is safe; a loop that stops
+    // passing here, whatever the cause, resets the MCU with the motors off.
+    if (!app.hang_requested()) hal::watchdog_feed();
     if (app.hang_requested()) {
       for (;;) {  // deliberate hang: the watchdog resets the MCU, motors off
       }

@@ -37,7 +37,7 @@ uint8_t RecordEncoder::next() {
   if (pos_ == 0) b = 'L';
   else if (pos_ == 1) b = 'M';
   else if (pos_ == 2) b = kRecordVersion;
-  else if (pos_ == 3) b = record_payload_size();
+  else if (pos_ == 3) b = static_cast<uint8_t>(payload_end_ - kRecordHeader);  // cached: this runs in the EEPROM ISR
   else if (pos_ < payload_end) {
     ParamInfo info;
     param_info(param_, &info);

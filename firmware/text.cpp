@@ -80,6 +80,14 @@ Text& Text::put_fixed(int32_t v, uint8_t decimals) {
   return *this;
 }
 
+Text& Text::put_hex8(uint8_t v) {
+  for (int8_t shift = 4; shift >= 0; shift -= 4) {
+    const uint8_t nib = (v >> shift) & 0xF;
+    put(static_cast<char>(nib < 10 ? '0' + nib : 'A' + nib - 10));
+  }
+  return *this;
+}
+
 Text& Text::put_hex16(uint16_t v) {
   for (int8_t shift = 12; shift >= 0; shift -= 4) {
     const uint8_t nib = (v >> shift) & 0xF;

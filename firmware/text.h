@@ -22,6 +22,7 @@ class Text {
   Text& put_i32(int32_t v);
   Text& put_fixed(int32_t v, uint8_t decimals);  // decimals 0..3
   Text& put_hex16(uint16_t v);
+  Text& put_hex8(uint8_t v);
   // Terminates the line with '\n', overwriting the last character if full.
   Text& end_line();
   const char* c_str() const { return buf_; }

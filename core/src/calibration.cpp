@@ -66,6 +66,11 @@ void Calibrator::reset() {
   }
 }
 
+void Calibrator::reset_black() {
+  black_[0].reset();
+  black_[1].reset();
+}
+
 void Calibrator::add_white(uint16_t left, uint16_t right) {
   white_[0].add(left);
   white_[1].add(right);

@@ -55,7 +55,7 @@ Config tuned_config() {
   c.ki_milli = 10000;
   c.kd_milli = 5000;
   c.conditional_integration = 1;
-  c.turn_slowdown_pct = 80;       // slow down in tight turns: 15 cm curves at PWM 150
+  c.turn_slowdown_pct = 60;       // slow down in tight turns: 48/48 twin runs complete (sweep 40..100)
   c.obstacle_mm = 250;            // stop margin: 5 samples at 0.4 m/s take 10 cm
   c.echo_forgive = 1;             // a swinging robot loses a 10 cm box from the cone for a ping
   c.avoid_forward_ms = 900;       // ~22 cm aside: clears a 10 cm box with a 15 cm chassis

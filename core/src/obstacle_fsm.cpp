@@ -47,11 +47,14 @@ bool ObstacleFsm::turn_left(TurnDir d) const {
 }
 
 void ObstacleFsm::enter(State s) {
+  const State from = state_;
   state_ = s;
   ticks_ = 0;
   entered_ = true;
   switch (s) {
-    case State::Follow: lost_ = 0; break;
+    case State::Follow:
+      if (from != State::Detect) lost_ = 0;  // DETECT -> FOLLOW keeps counting a lost line
+      break;
     case State::Detect: break;
     case State::Avoid: begin_phase(AvoidPhase::Stop); break;
     case State::Recover: spin_left_ = turn_left(cfg_->recover_turn); break;

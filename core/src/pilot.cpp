@@ -14,6 +14,8 @@ void Pilot::configure(const Config& cfg, const Calibration& cal) {
 }
 
 void Pilot::start() {
+  was_following_ = false;
+  line_was_seen_ = true;
   left_.reset();
   right_.reset();
   estimator_.reset();
@@ -25,9 +27,13 @@ void Pilot::start() {
 
 void Pilot::stop() { running_ = false; }
 
-int16_t Pilot::control(int16_t e, bool reset) {
+int16_t Pilot::control(int16_t e, bool reset, bool reacquired) {
   if (cfg_->controller == ControllerKind::OnOff) return onoff_.step(e);
   if (reset) pid_.reset(e);
+  // Found again after a loss: e steps from +-1000 to a sensor's reading.
+  // That is not motion, so no derivative kick (it would stop the turn that
+  // is bringing the line in).
+  else if (reacquired) pid_.rebase(e);
   return pid_.step(e);
 }
 
@@ -57,12 +63,17 @@ PilotOutputs Pilot::tick(const PilotInputs& in) {
     const FsmOutput f = fsm_.step(FsmInputs{out.line.seen, out.line.error_permille, debounce_.streak()});
     out.state = f.state;
     if (f.follow) {
-      out.u_pwm = control(out.line.error_permille, f.entered);
+      // FOLLOW -> DETECT keeps following: reset the controller only when following resumes.
+      out.u_pwm = control(out.line.error_permille, !was_following_, out.line.seen && !line_was_seen_);
       out.command = mix(cfg_->base_pwm, out.u_pwm, cfg_->steer_toward != 0, cfg_->turn_slowdown_pct);
     } else {
       out.command = f.command;
     }
-    if (f.state == State::Search && f.entered) estimator_.forget();
+    was_following_ = f.follow;
+    line_was_seen_ = out.line.seen;
+    // Leaving the line on purpose (AVOID) or having lost it (SEARCH): only a
+    // sensor that sees the line counts as finding it again.
+    if (f.entered && (f.state == State::Search || f.state == State::Avoid)) estimator_.forget();
     if (f.gave_up) {
       running_ = false;
       out.gave_up = true;

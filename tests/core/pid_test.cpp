@@ -63,7 +63,7 @@ TEST(Pid, IntegralClampedAtFifty) {
   int16_t u = 0;
   for (int i = 0; i < 10000; ++i) u = p.step(1000);  // 500 s of e = 1
   EXPECT_EQ(u, 50);
-  EXPECT_EQ(p.i_term_upwm(), 50 * 1000000);
+  EXPECT_FLOAT_EQ(p.i_term_pwm(), 50.0f);
   for (int i = 0; i < 10000; ++i) u = p.step(-1000);
   EXPECT_EQ(u, -50);
 }
@@ -78,8 +78,8 @@ TEST(Pid, ConditionalIntegrationStopsWindup) {
     free_pid.step(1000);
     guarded.step(1000);
   }
-  EXPECT_GT(free_pid.i_term_upwm(), guarded.i_term_upwm());
-  EXPECT_LE(guarded.i_term_upwm(), 60 * 1000000);  // grew only until the output hit the limit
+  EXPECT_GT(free_pid.i_term_pwm(), guarded.i_term_pwm());
+  EXPECT_LE(guarded.i_term_pwm(), 60.0f);  // grew only until the output hit the limit
   // The guarded controller leaves saturation at once when the error reverses.
   EXPECT_LT(guarded.step(-200), 255);
   EXPECT_EQ(free_pid.step(-200), 255);
@@ -104,6 +104,18 @@ TEST(Pid, ResetTakesErrorWithoutDerivativeKick) {
   EXPECT_EQ(p.step(0), -100);  // 10 * -0.5 / 0.05
 }
 
+TEST(Pid, RebaseKeepsTheIntegralAndDropsTheDerivativeKick) {
+  lm::Pid p;
+  p.configure({0, 10000, 10000}, 50, 50000, 255, false);
+  p.reset(0);
+  for (int i = 0; i < 4; ++i) p.step(-1000);  // I = 4 * 10 * -1 * 0.05 = -2
+  const float i_before = p.i_term_pwm();
+  p.rebase(-500);
+  // No D (same error as the rebased one); I grows by 10 * -0.5 * 0.05.
+  EXPECT_EQ(p.step(-500), -2);  // -2.25 rounds to -2
+  EXPECT_FLOAT_EQ(p.i_term_pwm(), i_before - 0.25f);
+}
+
 // Properties over random gains and errors: output within limits, I term within its clamp.
 TEST(Pid, OutputAndIntegralAlwaysWithinLimits) {
   std::mt19937 rng(1234);
@@ -117,17 +129,18 @@ TEST(Pid, OutputAndIntegralAlwaysWithinLimits) {
     for (int k = 0; k < 200; ++k) {
       const int16_t u = p.step(static_cast<int16_t>(err(rng)));
       ASSERT_LE(std::abs(u), out_limit);
-      ASSERT_LE(std::abs(p.i_term_upwm()), p.i_term_limit_upwm());
+      ASSERT_LE(std::fabs(p.i_term_pwm()), p.i_term_limit_pwm());
     }
   }
 }
 
 TEST(Pid, GainsClampedToSafeRange) {
   lm::Pid p;
-  p.configure({2000000000, -5, 900000000}, 0, -1, 255, false);
-  EXPECT_EQ(p.gains().kp_milli, lm::Pid::Limits::kMaxKpMilli);
-  EXPECT_EQ(p.gains().ki_milli, 0);
-  EXPECT_EQ(p.gains().kd_milli, lm::Pid::Limits::kMaxKdMilli);
+  p.configure({2000000000, -5, 900000000}, 0, -1, 1000, false);
+  EXPECT_FLOAT_EQ(p.kp_per_permille(), 1.0f);  // Kp clamped to 1000 PWM per unit
+  EXPECT_EQ(p.i_term_limit_pwm(), 0.0f);      // Ki clamped to 0, limit to 0
+  p.reset(0);
+  EXPECT_EQ(p.step(1), 1 + 100);  // Kd clamped to 100: 100 PWM-s * 0.001 / 0.001 s
 }
 
 }  // namespace

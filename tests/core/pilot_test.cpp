@@ -55,6 +55,22 @@ TEST(Pilot, PaperGainsBarelySteer) {
   EXPECT_LT(out.command.left_pwm - out.command.right_pwm, 20);
 }
 
+TEST(Pilot, LineFoundAgainDoesNotKickTheDerivative) {
+  lm::Config c = lm::tuned_config();
+  c.samples_per_tick = 1;
+  c.ki_milli = 0;
+  Rig rig(c);
+  rig.tick(900, 100);  // under the left sensor, past its middle: sliding outward
+  lm::PilotOutputs out = rig.tick(100, 100);
+  ASSERT_FALSE(out.line.seen);  // lost beyond the left sensor
+  EXPECT_EQ(out.line.error_permille, 1000);
+  out = rig.tick(700, 100);  // back under the left sensor from outside
+  ASSERT_TRUE(out.line.seen);
+  ASSERT_EQ(out.line.error_permille, 500);
+  // Only P: Kp 100 x 0.5. The step 1000 -> 500 would have taken Kd 5 x -0.5 / 0.05 = -50 off.
+  EXPECT_EQ(out.u_pwm, 50);
+}
+
 TEST(Pilot, MedianOfTheBurstRejectsASpike) {
   const lm::Config c = lm::tuned_config();
   lm::Pilot p;

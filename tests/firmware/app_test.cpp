@@ -125,8 +125,8 @@ TEST_F(AppTest, MalformedInputChangesNothing) {
   EXPECT_EQ(cmd("set zz 1"), "ERR unknown param 'zz' (try params)\n");
   EXPECT_EQ(cmd("set kp 1 2"), "ERR usage: set NAME VALUE\n");
   EXPECT_EQ(cmd("fly"), "ERR unknown command 'fly' (try help)\n");
-  EXPECT_EQ(cmd(std::string(300, 'k')), "ERR line too long (max 40 characters)\n");
-  EXPECT_EQ(cmd(std::string("set kp \x07" "1")), "ERR bad byte 0x0007 in line; ignored\n");
+  EXPECT_EQ(cmd(std::string(300, 'k')), "ERR line too long (max 32 characters)\n");
+  EXPECT_EQ(cmd(std::string("set kp \x07" "1")), "ERR bad byte 0x07 in line; ignored\n");
   for (uint8_t i = 0; i < lm::param_count(); ++i)
     ASSERT_EQ(lm::param_get_raw(app.settings(), i), lm::param_get_raw(before, i));
 }

@@ -31,6 +31,11 @@ bool serial_write(const char* s, uint8_t n) {
   return true;
 }
 
+bool serial_write_wait(const char* s, uint8_t n) {  // the UART always drains on the host
+  fake.tx.append(s, n);
+  return true;
+}
+
 void eeprom_read(uint16_t addr, uint8_t* dst, uint16_t n) {
   for (uint16_t i = 0; i < n; ++i) dst[i] = fake.eeprom.at(addr + i);
 }

@@ -114,7 +114,11 @@ void pid(VectorSink sink, Rng& rng) {
     for (int k = 0; k < 40; ++k) {
       if (k == 20) p.set_gains({rng.range(0, 1000000), rng.range(0, 1000000), rng.range(0, 100000)});
       h.add(p.step(static_cast<int16_t>(rng.range(-1000, 1000))));
-      h.add(p.i_term_upwm());
+      const float i = p.i_term_pwm();
+      uint32_t bits;
+      static_assert(sizeof bits == sizeof i, "IEEE single");
+      __builtin_memcpy(&bits, &i, sizeof bits);
+      h.add(static_cast<int32_t>(bits));  // bit for bit
     }
   }
   sink("pid", h.h);

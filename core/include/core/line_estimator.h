@@ -37,7 +37,7 @@
 namespace lm {
 
 struct LineReading {
-  int16_t error_permille;   // -500..500, > 0 = line to the left
+  int16_t error_permille;   // > 0 = line to the left; -500..500, +-1000 when lost (weighted)
   bool seen;                // line under a sensor, or tracked between them
   uint16_t left_permille;   // calibrated blackness 0..1000 (binary mode: 0 or 1000)
   uint16_t right_permille;

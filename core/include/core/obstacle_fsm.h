@@ -5,13 +5,15 @@
 // the input is the debounced run of consecutive near samples.
 //
 //  #  from     condition (checked in this order)                 to       entry action
-//  1  FOLLOW   streak >= detect (3)                               DETECT   -
+//  1  FOLLOW   streak >= detect (3)                               DETECT   - (keeps following)
 //  2  FOLLOW   line not seen for > lost_samples (10) ticks        SEARCH   pick spin direction
 //  3  DETECT   streak >= detect + confirm (3 + 2)                 AVOID    phase = STOP
-//  4  DETECT   streak == 0 (a clear sample)                       FOLLOW   reset controller
+//  4  DETECT   streak == 0 (a clear sample)                       FOLLOW   - (keeps following; lost count kept)
 //  5  DETECT   line not seen for > lost_samples ticks             SEARCH   pick spin direction
 //  6  AVOID    phases done, latest sample still near (streak > 0) AVOID    phase = STOP (loop)
 //  7  AVOID    phases done, clear                                 RECOVER  spiral from start radius
+// (Pilot: entering AVOID or SEARCH makes the line estimator forget the line,
+// so only a sensor that sees it again counts as "line seen".)
 //  8  RECOVER  line seen                                          FOLLOW   reset controller
 //  9  RECOVER  recover_ms elapsed                                 SEARCH   pick spin direction
 // 10  SEARCH   line seen                                          FOLLOW   reset controller

@@ -68,7 +68,7 @@ class Pilot {
   uint8_t obstacle_streak() const { return debounce_.streak(); }
 
  private:
-  int16_t control(int16_t error_permille, bool reset);
+  int16_t control(int16_t error_permille, bool reset, bool reacquired);
 
   // Zero until configure(): a Pilot in .bss needs no start-up code.
   const Config* cfg_ = nullptr;
@@ -83,6 +83,8 @@ class Pilot {
   OnOff onoff_;
   bool running_ = false;
   Range last_range_{};  // NoEcho until the first ping
+  bool was_following_ = false;  // the last tick drove with the line controller
+  bool line_was_seen_ = false;  // the last tick's estimate saw the line
 };
 
 }  // namespace lm

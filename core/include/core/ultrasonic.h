@@ -60,7 +60,7 @@ Range echo_to_range(const EchoSample& echo, uint16_t speed_cm_s);
 class ObstacleDebounce {
  public:
   void add(const Range& r, uint16_t threshold_mm, uint8_t forgive = 0) {
-    const bool measured = r.status == RangeStatus::Ok || r.status == RangeStatus::TooClose;
+    const bool measured = r.status == RangeStatus::Ok || r.status == RangeStatus::TooClose || r.status == RangeStatus::TooFar;
     if (!measured && ++gaps_ <= forgive) return;
     if (measured) gaps_ = 0;
     const bool near = r.status == RangeStatus::TooClose || (r.status == RangeStatus::Ok && r.distance_mm < threshold_mm);

@@ -16,10 +16,12 @@
 
 namespace hal {
 
-// RX: the main loop drains it at every wake-up (at least 1 kHz); 11.5 bytes
-// arrive per ms. TX: the longest telemetry row or reply (< 96 bytes) must fit whole.
-constexpr uint8_t kUartRxSize = 16;
-constexpr uint8_t kUartTxSize = 96;
+// RX: the main loop drains it into the line reader as it runs; a line waits
+// there until its reply can start, so RX holds what arrives meanwhile
+// (11.5 bytes per ms). TX: a telemetry row is written whole or dropped (rows
+// are ~60 characters); replies are written in pieces as it drains.
+constexpr uint8_t kUartRxSize = 32;
+constexpr uint8_t kUartTxSize = 80;
 
 void uart_init();
 bool uart_read(uint8_t* c);
