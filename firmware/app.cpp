@@ -153,7 +153,8 @@ void App::poll() {
       char header[96];
       Text h(header, sizeof header);
       telemetry_header(h);
-      if (!board::serial_write_wait(h.c_str(), h.size())) break;
+      // Not retried if the UART stops draining: a repeated half header would garble the log.
+      board::serial_write_wait(h.c_str(), h.size());
       streaming_ = true;
     }
     job_ = Job::None;
@@ -494,7 +495,11 @@ MotorCommand App::tick(uint32_t now_ms, const uint16_t* left, const uint16_t* ri
     char buf[112];
     Text t(buf, sizeof buf);
     telemetry_row(t, now_ms, n ? left[n - 1] : 0, n ? right[n - 1] : 0, out, echoes, n_echoes);
-    if (t.overflowed() || !board::serial_write(t.c_str(), t.size())) ++drops_;
+    // A row that can never fit the ring (several 5-digit echoes in one tick)
+    // is written in pieces, delaying this tick by ~10 ms, rather than never.
+    const bool sent = t.size() > board::kSerialWriteMax ? board::serial_write_wait(t.c_str(), t.size())
+                                                        : board::serial_write(t.c_str(), t.size());
+    if (t.overflowed() || !sent) ++drops_;
   }
   return out.command;
 }

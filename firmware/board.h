@@ -10,6 +10,7 @@ namespace board {
 
 uint8_t serial_room();                               // free bytes in the TX buffer
 bool serial_write(const char* s, uint8_t n);          // all or nothing, never blocks (telemetry)
+constexpr uint8_t kSerialWriteMax = 79;               // longest n serial_write can ever take (TX ring - 1)
 // Replies: writes all n bytes, waiting for the UART to drain as needed (at most
 // ~n * 87 us); false only if the UART stops draining.
 bool serial_write_wait(const char* s, uint8_t n);

@@ -12,6 +12,7 @@
 namespace board {
 
 uint8_t serial_room() { return hal::uart_tx_room(); }
+static_assert(kSerialWriteMax == hal::kUartTxSize - 1, "board.h must know the TX ring's size");
 bool serial_write(const char* s, uint8_t n) { return hal::uart_write(s, n); }
 
 bool serial_write_wait(const char* s, uint8_t n) {

@@ -53,7 +53,7 @@ Config tuned_config() {
   c.steer_toward = 1;             // the printed sign steers away from the line
   c.kp_milli = 100000;
   c.ki_milli = 10000;
-  c.kd_milli = 5000;
+  c.kd_milli = 10000;             // 0.55 vs 0.74 cm mean error at kd 5 (12 twin trials, PWM 150); 15 or 20 worse
   c.conditional_integration = 1;
   c.turn_slowdown_pct = 60;       // slow down in tight turns: 48/48 twin runs complete (sweep 40..100)
   c.obstacle_mm = 250;            // stop margin: 5 samples at 0.4 m/s take 10 cm

@@ -19,14 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Polygon, Patch  # noqa: E402
 
-STATE_COLOURS = {
-    "FOLLOW": "#2e7d32",
-    "DETECT": "#f9a825",
-    "AVOID": "#c62828",
-    "RECOVER": "#6a1b9a",
-    "SEARCH": "#ef6c00",
-    "IDLE": "#9e9e9e",
-}
+from lm_plot_style import STATE_COLOURS  # noqa: E402
 
 
 def read_csv(path):

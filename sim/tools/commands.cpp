@@ -32,6 +32,8 @@ std::vector<Command> all_commands(CLI::App& app) {
   c.push_back(add_bench(app));
   c.push_back(add_board(app));
   c.push_back(add_run(app));
+  c.push_back(add_experiment(app));
+  c.push_back(add_tune(app));
   return c;
 }
 

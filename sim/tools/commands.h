@@ -22,6 +22,8 @@ Command add_replay(CLI::App& app);      // cmd_replay.cpp
 Command add_bench(CLI::App& app);       // cmd_bench.cpp
 Command add_board(CLI::App& app);       // cmd_board.cpp
 Command add_run(CLI::App& app);         // cmd_run.cpp
+Command add_experiment(CLI::App& app);  // cmd_experiment.cpp
+Command add_tune(CLI::App& app);        // cmd_tune.cpp
 
 std::vector<Command> all_commands(CLI::App& app);
 

@@ -1,5 +1,6 @@
 // Cycles per call of the core's per-tick functions on the ATmega328P, and of
-// a float PID written the straightforward way, for docs/fixed-point.md.
+// two reference PIDs for docs/fixed-point.md: the int32 version lm::Pid was
+// before (commit 10f358c) and a float PID written the straightforward way.
 // Timer1 at clk/1 counts CPU cycles; each call is timed on its own with
 // interrupts off; prints "C name cycles" lines, then "C done".
 // tests/sim/core_cycles_test.cpp runs it in simavr and prints the table.
@@ -52,6 +53,30 @@ struct FloatPid {
   }
 };
 
+// lm::Pid's step as it was in int32 (milli-gains, micro-PWM integral), kept to
+// measure what the switch to float saved.
+struct Int32Pid {
+  int32_t kp_milli = 100000, ki_milli = 10000, kd_milli = 10000;
+  int32_t dt_ms = 50, i_limit_upwm = 500000000, i_upwm = 0;
+  int16_t limit = 255, prev = 0;
+  bool sat_hi = false, sat_lo = false;
+  static int32_t clamp(int32_t v, int32_t lo, int32_t hi) { return v < lo ? lo : (v > hi ? hi : v); }
+  int16_t step(int16_t error_permille) {
+    const int32_t e = clamp(error_permille, -1000, 1000);
+    const int32_t ki_e = ki_milli * e;
+    const int32_t inc = (ki_e / 1000) * dt_ms + (ki_e % 1000) * dt_ms / 1000;
+    if (!((inc > 0 && sat_hi) || (inc < 0 && sat_lo))) i_upwm = clamp(i_upwm + inc, -i_limit_upwm, i_limit_upwm);
+    const int32_t p_mpwm = kp_milli * e / 1000;
+    const int32_t d_mpwm = kd_milli * (e - prev) / dt_ms;
+    prev = static_cast<int16_t>(e);
+    const int32_t u_mpwm = p_mpwm + i_upwm / 1000 + d_mpwm;
+    const int32_t u = u_mpwm >= 0 ? (u_mpwm + 500) / 1000 : -((-u_mpwm + 500) / 1000);
+    sat_hi = u >= limit;
+    sat_lo = u <= -limit;
+    return static_cast<int16_t>(clamp(u, -limit, limit));
+  }
+};
+
 volatile int16_t sink16;
 volatile float sinkf;
 constexpr uint16_t kTimerOverhead = 4;  // the two TCNT1 accesses themselves
@@ -78,12 +103,15 @@ int main() {
   pid.configure({100000, 10000, 5000}, 50, 50000, 255, true);
   pid.reset(0);
   volatile int16_t e = 250;
-  TIME("pid_step_fixed", sink16 = pid.step(e));
-  TIME("pid_step_fixed_again", sink16 = pid.step(static_cast<int16_t>(-e)));
+  TIME("pid_step", sink16 = pid.step(e));
+  TIME("pid_step_again", sink16 = pid.step(static_cast<int16_t>(-e)));
+  Int32Pid ipid;
+  TIME("pid_int32_reference", sink16 = ipid.step(e));
+  TIME("pid_int32_reference_again", sink16 = ipid.step(static_cast<int16_t>(-e)));
   FloatPid fpid;
   volatile float ef = 0.25f;
-  TIME("pid_step_float", sinkf = fpid.step(ef));
-  TIME("pid_step_float_again", sinkf = fpid.step(-ef));
+  TIME("pid_plain_float", sinkf = fpid.step(ef));
+  TIME("pid_plain_float_again", sinkf = fpid.step(-ef));
 
   lm::MedianFilter<5> med;
   const uint16_t window[5] = {500, 12, 900, 450, 460};
@@ -99,8 +127,11 @@ int main() {
   TIME("line_binary", sink16 = est.update(420, 150).error_permille);
 
   TIME("mix", sink16 = lm::mix(150, static_cast<int16_t>(e / 4), true, 80).left_pwm);
-  TIME("echo_to_range", sink16 = static_cast<int16_t>(lm::echo_to_range({lm::EchoStatus::Ok, 1166}, 34321).distance_mm));
-  TIME("speed_of_sound", sink16 = static_cast<int16_t>(lm::speed_of_sound_cm_s(200)));
+  volatile uint16_t width_us = 1166;  // volatile: not folded at compile time
+  volatile uint16_t speed_cm_s = 34321;
+  TIME("echo_to_range", sink16 = static_cast<int16_t>(lm::echo_to_range({lm::EchoStatus::Ok, width_us}, speed_cm_s).distance_mm));
+  volatile int16_t temperature_dc = 200;
+  TIME("speed_of_sound", sink16 = static_cast<int16_t>(lm::speed_of_sound_cm_s(temperature_dc)));
 
   const lm::Config cfg = lm::tuned_config();
   lm::ObstacleFsm fsm;

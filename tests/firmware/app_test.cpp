@@ -1,4 +1,5 @@
 #include "app.h"
+#include "board.h"
 
 #include <gtest/gtest.h>
 
@@ -287,6 +288,25 @@ TEST_F(AppTest, TelemetryDroppedNotBlockedWhenTxFull) {
   tick(150, 150, 3);
   EXPECT_EQ(fake.tx, "");
   EXPECT_EQ(app.telemetry_drops(), 3);
+}
+
+TEST_F(AppTest, RowLongerThanTheRingIsStillSent) {
+  // A running robot late in a long run, steering hard, three pings in the tick:
+  // every field at its widest.
+  boot();
+  cmd("go");
+  cmd("stream on");
+  fake.room = board::kSerialWriteMax;  // an empty ring
+  fake.tx.clear();
+  const uint16_t ls[5] = {1023, 1023, 1023, 1023, 1023};
+  const uint16_t rs[5] = {100, 100, 100, 100, 100};
+  const lm::EchoSample echoes[3] = {{lm::EchoStatus::Ok, 23000}, {lm::EchoStatus::Ok, 23001}, {lm::EchoStatus::Ok, 23002}};
+  app.tick(4000000000u, rs, ls, app.samples_per_tick(), echoes, 3);  // line on the right
+  const auto lines = fake.lines();
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_GT(lines[0].size() + 1, board::kSerialWriteMax) << lines[0];
+  EXPECT_NE(lines[0].find("23000"), std::string::npos);
+  EXPECT_EQ(app.telemetry_drops(), 0);
 }
 
 TEST_F(AppTest, ResetAndHangRequests) {

@@ -20,7 +20,7 @@ TEST(CoreCycles, PrintsTheCostOfEachStep) {
   for (int i = 0; i < 50 && uart.find("C done").empty(); ++i) mcu.run_for_us(20000);
   ASSERT_FALSE(uart.find("C done").empty());
   int figures = 0;
-  std::printf("[ cycles ] %-22s %7s %8s\n", "function", "cycles", "us@16MHz");
+  std::printf("[ cycles ] %-26s %7s %8s\n", "function", "cycles", "us@16MHz");
   for (const std::string& line : uart.find("C ")) {
     std::istringstream in(line.substr(2));
     std::string name;
@@ -28,10 +28,10 @@ TEST(CoreCycles, PrintsTheCostOfEachStep) {
     in >> name >> cycles;
     if (name == "done") continue;
     ASSERT_GT(cycles, 0) << line;
-    std::printf("[ cycles ] %-22s %7ld %8.1f\n", name.c_str(), cycles, cycles / 16.0);
+    std::printf("[ cycles ] %-26s %7ld %8.1f\n", name.c_str(), cycles, cycles / 16.0);
     ++figures;
   }
-  EXPECT_EQ(figures, 14);
+  EXPECT_EQ(figures, 16);
 }
 
 }  // namespace

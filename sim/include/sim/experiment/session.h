@@ -1,0 +1,37 @@
+// One `lmsim experiment` or `lmsim tune` invocation from options to the
+// results object: plan the trials, run them in parallel (the tune sweep in
+// the same pass as the rest), derive and verify the ZN gains, analyse, and
+// stamp the run (command, seeds, firmware, wall time).
+//
+//   SessionOptions o;
+//   o.experiment = "all"; o.quick = true; o.elf = elf; o.jobs = 2;
+//   nlohmann::json results = run_session(o);
+//   results["meta"]["wall_time_s"], results["tracking"]["tuned"]["pid"] ...
+#pragma once
+#include <stdint.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace lmsim::experiment {
+
+struct SessionOptions {
+  std::string experiment = "all";  // protocol.h names, or "tune"
+  bool quick = false;
+  int trials = 0;                  // > 0: this many trials in every group
+  int jobs = 1;
+  uint32_t seed = 1;
+  std::vector<std::string> configs = {"paper", "tuned"};
+  std::string tune_config = "tuned";
+  std::string elf;
+  bool tty = false, quiet = false;
+  std::string command_line;
+};
+
+nlohmann::json run_session(const SessionOptions& o);
+
+// A short fingerprint of a file (size and FNV-1a 64 of its bytes), to say which firmware ran.
+std::string file_fingerprint(const std::string& path);
+
+}  // namespace lmsim::experiment

@@ -1,0 +1,206 @@
+#include "sim/experiment/tune.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/ziegler_nichols.h"
+#include "sim/experiment/analysis.h"
+#include "sim/experiment/paper_values.h"
+#include "sim/experiment/tracks.h"
+
+namespace lmsim::experiment {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kLost = "lost the line";
+
+std::string number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", v);
+  std::string s = b;
+  while (!s.empty() && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
+std::string kp_group(const TuneOptions& o, double kp) { return "tune/" + o.config.label + "/kp" + number(kp); }
+
+// The firmware's ranges (firmware/params.cpp): kp, ki 0..1000, kd 0..100.
+double clamp_gain(double v, double hi) { return std::min(std::max(v, 0.0), hi); }
+
+}  // namespace
+
+TuneOptions default_tune_options(bool quick) {
+  TuneOptions o;
+  const double ratio = quick ? 2.0 : std::pow(2.0, 0.25);
+  for (double kp = 2; kp < 400; kp *= ratio) o.kp_grid.push_back(std::round(kp * 10) / 10);
+  o.seeds = quick ? 1 : 3;
+  o.verify_n = quick ? 1 : 10;
+  return o;
+}
+
+Plan tune_sweep_plan(const TuneOptions& o) {
+  Plan plan;
+  for (double kp : o.kp_grid) {
+    Group g;
+    g.name = kp_group(o, kp);
+    g.experiment = "tune";
+    g.config = o.config.label;
+    g.variant = "kp" + number(kp);
+    for (int i = 0; i < o.seeds; ++i) {
+      TrialSpec s;
+      s.elf = o.elf;
+      s.config = o.config.path;
+      s.controller = "pid";
+      s.base_pwm = o.base_pwm;
+      s.track_json = long_straight_track_json(o.straight_cm);
+      s.commands = {"set ki 0", "set kd 0", "set kp " + number(kp)};
+      s.seed = trial_seed(o.base_seed, static_cast<size_t>(i));
+      s.start_lateral_cm = o.start_offset_cm;
+      s.oscillation_skip_s = o.skip_s;
+      s.max_time_s = 3.0 * o.straight_cm / 100 / 0.3 + 10;
+      g.trials.push_back(s);
+    }
+    plan.groups.push_back(g);
+  }
+  return plan;
+}
+
+std::vector<TunePoint> tune_points(const Plan& sweep, const Results& res) {
+  std::vector<TunePoint> out;
+  for (const Group& g : sweep.groups) {
+    TunePoint p;
+    p.kp = std::atof(g.variant.c_str() + 2);
+    const auto it = res.find(g.name);
+    if (it == res.end()) continue;
+    bool all_sustained = true;
+    std::string other;
+    for (const TrialRecord& r : it->second) {
+      ++p.seeds;
+      const bool on_line = r.ok && r.completed && r.line_lost_events == 0;
+      if (!on_line) {
+        other = kLost;
+        all_sustained = false;
+        continue;
+      }
+      ++p.on_line;
+      p.period_s += r.oscillation.period_s;
+      p.amplitude_cm += r.oscillation.amplitude_cm;
+      p.error_mean_cm += r.error_mean_cm;
+      if (r.oscillation.verdict != Verdict::Sustained) {
+        all_sustained = false;
+        if (other.empty()) other = verdict_name(r.oscillation.verdict);
+      }
+    }
+    if (p.on_line > 0) {
+      p.period_s /= p.on_line;
+      p.amplitude_cm /= p.on_line;
+      p.error_mean_cm /= p.on_line;
+    }
+    p.verdict = all_sustained && p.seeds > 0 ? verdict_name(Verdict::Sustained) : other;
+    out.push_back(p);
+  }
+  return out;
+}
+
+TuneFinding find_ultimate(const std::vector<TunePoint>& points) {
+  TuneFinding f;
+  f.points = points;
+  const std::string sustained = verdict_name(Verdict::Sustained);
+  size_t i = 0;
+  while (i < points.size() && points[i].verdict != sustained) ++i;
+  if (i == points.size()) return f;
+  f.found = true;
+  f.ku_first = points[i].kp;
+  f.tu_first_s = points[i].period_s;
+  // The edge: the last Kp that keeps every robot on the line before one that
+  // loses it (a growing oscillation ends that way on a 2 cm line).
+  auto unstable = [](const TunePoint& p) { return p.verdict == kLost; };
+  size_t j = i;
+  while (j + 1 < points.size() && !unstable(points[j + 1])) ++j;
+  f.ku_edge = points[j].kp;
+  f.tu_edge_s = points[j].period_s;
+  f.edge_found = j + 1 < points.size();
+  f.edge_reason = f.edge_found ? "at Kp " + number(points[j + 1].kp) + ": " + points[j + 1].verdict
+                               : "still on the line at the end of the grid";
+  return f;
+}
+
+std::vector<GainSet> gain_sets(const TuneFinding& f) {
+  std::vector<GainSet> s;
+  auto zn = [&s](const std::string& name, double ku, double tu, const std::string& source) {
+    const lm::PidGains g = lm::ziegler_nichols_classic(static_cast<int32_t>(std::lround(ku * 1000)),
+                                                       static_cast<int32_t>(std::lround(tu * 1000)));
+    s.push_back(GainSet{name, clamp_gain(g.kp_milli / 1000.0, 1000), clamp_gain(g.ki_milli / 1000.0, 1000),
+                        clamp_gain(g.kd_milli / 1000.0, 100), source});
+  };
+  if (f.found) {
+    zn("zn-first", f.ku_first, f.tu_first_s, "classic ZN from the first sustained Kp");
+    if (f.ku_edge != f.ku_first) zn("zn-edge", f.ku_edge, f.tu_edge_s, "classic ZN from the stability edge");
+  }
+  s.push_back(GainSet{"paper-zn", paper::kZnKp, paper::kZnKi, paper::kZnKd, "the paper's ZN gains"});
+  s.push_back(GainSet{"paper-fine", paper::kFineKp, paper::kFineKi, paper::kFineKd, "the paper's fine-tuned gains"});
+  s.push_back(GainSet{"shipped", 100, 10, 5, "the tuned default"});
+  return s;
+}
+
+Plan tune_verify_plan(const TuneOptions& o, const std::vector<GainSet>& sets) {
+  Plan plan;
+  for (const GainSet& gs : sets) {
+    Group g;
+    g.experiment = "tune";
+    g.config = o.config.label;
+    g.variant = gs.name;
+    g.name = "tune/" + o.config.label + "/" + gs.name;
+    for (int i = 0; i < o.verify_n; ++i) {
+      TrialSpec s;
+      s.elf = o.elf;
+      s.config = o.config.path;
+      s.controller = "pid";
+      s.base_pwm = o.base_pwm;
+      s.track_json = course_track_json();
+      s.commands = {"set kp " + number(gs.kp), "set ki " + number(gs.ki), "set kd " + number(gs.kd)};
+      s.seed = trial_seed(o.base_seed, static_cast<size_t>(i));
+      s.straight_from_cm = kCourseStraightFromCm;
+      s.straight_to_cm = kCourseStraightToCm;
+      g.trials.push_back(s);
+    }
+    plan.groups.push_back(g);
+  }
+  return plan;
+}
+
+json tune_json(const TuneOptions& o, const TuneFinding& f, const std::vector<GainSet>& sets, const Plan& verify,
+               const Results& res) {
+  json points = json::array();
+  for (const TunePoint& p : f.points)
+    points.push_back({{"kp", p.kp}, {"seeds", p.seeds}, {"on_line", p.on_line}, {"verdict", p.verdict},
+                      {"period_s", p.period_s}, {"amplitude_cm", p.amplitude_cm}, {"error_mean_cm", p.error_mean_cm}});
+  json gains = json::array();
+  for (const GainSet& g : sets) {
+    json row = {{"name", g.name}, {"kp", g.kp}, {"ki", g.ki}, {"kd", g.kd}, {"source", g.source}};
+    if (const Group* grp = verify.find("tune/" + o.config.label + "/" + g.name)) {
+      const auto it = res.find(grp->name);
+      if (it != res.end()) row["course"] = analyze_tracking(it->second, {})["pid"];
+    }
+    gains.push_back(row);
+  }
+  return {{"config", o.config.label},
+          {"base_pwm", o.base_pwm},
+          {"straight_cm", o.straight_cm},
+          {"seeds", o.seeds},
+          {"skip_s", o.skip_s},
+          {"points", points},
+          {"found", f.found},
+          {"ku_first", f.ku_first},
+          {"tu_first_s", f.tu_first_s},
+          {"edge_found", f.edge_found},
+          {"ku_edge", f.ku_edge},
+          {"tu_edge_s", f.tu_edge_s},
+          {"edge_reason", f.edge_reason},
+          {"paper", {{"ku", paper::kKu}, {"tu_s", paper::kTuS}}},
+          {"gains", gains}};
+}
+
+}  // namespace lmsim::experiment

@@ -1,0 +1,111 @@
+// lmsim experiment NAME: the paper's evaluation on the twin, many randomised
+// trials on parallel worker processes.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <iostream>
+
+#include <fstream>
+
+#include "commands.h"
+#include "sim/error.h"
+#include "sim/experiment/output.h"
+#include "sim/experiment/process_pool.h"
+#include "sim/experiment/protocol.h"
+#include "sim/experiment/session.h"
+#include "sim/experiment/trial_json.h"
+#include "sim/twin/report.h"
+
+namespace lmsim::cli {
+namespace {
+
+struct ExperimentArgs {
+  experiment::SessionOptions o;
+  std::vector<std::string> configs;
+  std::string out;
+  std::string from;
+  std::string trial;  // GROUP:INDEX
+  bool json = false;
+};
+
+// One trial of the plan again, as `lmsim run` shows a run: the table, its
+// record, and with --out the run's files and pictures.
+int rerun_trial(ExperimentArgs& a) {
+  const size_t colon = a.trial.rfind(':');
+  if (colon == std::string::npos) throw SimError("--trial: expected GROUP:INDEX, e.g. tracking/tuned/pid:3");
+  const std::string name = a.trial.substr(0, colon);
+  const size_t index = std::stoul(a.trial.substr(colon + 1));
+  std::vector<experiment::ConfigRef> configs;
+  for (const std::string& c : a.o.configs) configs.push_back(experiment::resolve_config(c));
+  experiment::Protocol p = a.o.quick ? experiment::Protocol::quick_protocol() : experiment::Protocol::full();
+  experiment::Plan plan = experiment::plan_experiment(a.o.experiment, p, configs, a.o.elf, a.o.seed);
+  const experiment::Group* g = plan.find(name);
+  if (!g) {
+    std::string names;
+    for (const auto& gr : plan.groups) names += " " + gr.name;
+    throw SimError("--trial: no group '" + name + "' in experiment " + a.o.experiment + "; groups:" + names);
+  }
+  if (index >= g->trials.size())
+    throw SimError("--trial: " + name + " has " + std::to_string(g->trials.size()) + " trials");
+  const experiment::TrialSpec& spec = g->trials[index];
+  const twin::TwinResult r = twin::run_twin(experiment::twin_options(spec));
+  twin::print_twin_table(std::cout, r);
+  std::cout << experiment::record_to_json(experiment::measure(spec, r)).dump() << "\n";
+  if (!a.out.empty()) {
+    if (mkdir(a.out.c_str(), 0755) != 0 && errno != EEXIST) throw SimError(a.out + ": cannot create");
+    const std::string track = a.out + "/track.json";
+    std::ofstream(track) << spec.track_json << "\n";
+    twin::write_twin_outputs(a.out, r, track);
+  }
+  return 0;
+}
+
+nlohmann::json load_results(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw SimError(path + ": cannot read");
+  try {
+    return nlohmann::json::parse(f);
+  } catch (const nlohmann::json::exception& e) {
+    throw SimError(path + ": not a results.json: " + e.what());
+  }
+}
+
+}  // namespace
+
+Command add_experiment(CLI::App& app) {
+  auto a = std::make_shared<ExperimentArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "experiment", "the paper's evaluation (Tables IV-VIII) on the twin: randomised trials in parallel");
+  sub->add_option("name", a->o.experiment,
+                  "tracking, speed, obstacle, fsm, power, ablation, pictures, or all (everything, and tune)")
+      ->required()
+      ->check(CLI::IsMember(experiment::experiment_names()));
+  sub->add_option("--trials", a->o.trials, "trials per group (default: the paper's n)")->check(CLI::Range(1, 10000));
+  a->o.jobs = experiment::default_jobs();
+  sub->add_option("--jobs", a->o.jobs, "worker processes (default: all cores)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  sub->add_option("--seed", a->o.seed, "base seed: trial i of every group uses seed * 1000 + i")->capture_default_str();
+  sub->add_option("--config", a->configs,
+                  "configurations to compare (repeatable): tuned, paper, a name in sim/configs, or a JSON file "
+                  "(default: paper and tuned)");
+  sub->add_flag("--quick", a->o.quick, "a few trials of each (CI)");
+  sub->add_flag("--json", a->json, "print the results as one JSON object");
+  sub->add_flag("--quiet", a->o.quiet, "no progress line");
+  sub->add_option("--out", a->out, "write DIR/results.json and the figures into DIR, the report to DIR.md");
+  sub->add_option("--from", a->from, "do not run: report the results.json of an earlier run (with --out: redraw)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--trial", a->trial, "run one trial of the plan again, GROUP:INDEX (e.g. fsm/tuned/encounter:3)");
+  add_elf_option(sub, &a->o.elf);
+  return Command{sub, [a] {
+                   if (!a->from.empty()) return experiment::finish_session(load_results(a->from), a->out, a->json);
+                   if (!a->configs.empty()) a->o.configs = a->configs;
+                   if (!a->trial.empty()) return rerun_trial(*a);
+                   a->o.tty = isatty(STDERR_FILENO);
+                   a->o.command_line = experiment::own_command_line();
+                   return experiment::finish_session(experiment::run_session(a->o), a->out, a->json);
+                 }};
+}
+
+}  // namespace lmsim::cli

@@ -1,0 +1,146 @@
+#include "sim/experiment/analysis.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace lmsim::experiment;
+
+// Reference values are independent of sim/src/stats.cpp: hand arithmetic, a
+// printed t table (t_0.975,3 = 3.18245, t_0.975,49 = 2.00958) and, for the
+// p-value, Simpson integration of the Student t density.
+
+std::vector<TrialRecord> course(const std::vector<double>& means, bool completed = true) {
+  std::vector<TrialRecord> r;
+  for (double m : means) {
+    TrialRecord t;
+    t.completed = completed;
+    t.error_frames = 1000;
+    t.error_mean_cm = m;
+    t.error_rmse_cm = m;
+    t.error_max_cm = 2 * m;
+    t.progress_cm = 1810;
+    t.run_time_s = 50;
+    t.follow_s = 50;
+    r.push_back(t);
+  }
+  return r;
+}
+
+TEST(ExperimentAnalysis, TrackingTableAgainstKnownValues) {
+  const nlohmann::json j = analyze_tracking(course({1, 2, 3, 4}), course({3, 4, 5, 6}));
+  const nlohmann::json& e = j["pid"]["error_cm"];
+  EXPECT_EQ(e["n"], 4);
+  EXPECT_DOUBLE_EQ(e["mean"].get<double>(), 2.5);
+  EXPECT_NEAR(e["sd"].get<double>(), 1.290994449, 1e-9);
+  EXPECT_NEAR(e["ci95"][0].get<double>(), 2.5 - 3.182446305 * 1.290994449 / 2, 1e-6);
+  EXPECT_NEAR(e["ci95"][1].get<double>(), 2.5 + 3.182446305 * 1.290994449 / 2, 1e-6);
+  EXPECT_EQ(e["min"], 1.0);
+  EXPECT_EQ(e["max"], 4.0);
+  EXPECT_NEAR(j["welch"]["t"].get<double>(), 2.190890230, 1e-8);
+  EXPECT_NEAR(j["welch"]["df"].get<double>(), 6.0, 1e-9);
+  EXPECT_NEAR(j["welch"]["p_one_tailed"].get<double>(), 0.0354938, 2e-6);
+  EXPECT_NEAR(j["cohens_d"].get<double>(), 2 / 1.290994449, 1e-8);
+  EXPECT_NEAR(j["improvement_mean_pct"].get<double>(), 100 * 2 / 4.5, 1e-9);
+  EXPECT_NEAR(j["improvement_sd_pct"].get<double>(), 0, 1e-9);
+  EXPECT_EQ(j["pid"]["completed"], 4);
+  EXPECT_NEAR(j["pid"]["rmse_pooled_cm"].get<double>(), std::sqrt((1 + 4 + 9 + 16) / 4.0), 1e-12);
+}
+
+TEST(ExperimentAnalysis, TrialsThatNeverFollowedDoNotCount) {
+  std::vector<TrialRecord> pid = course({1, 2}, false);
+  pid[1].error_frames = 0;
+  TrialRecord broken;
+  broken.ok = false;
+  pid.push_back(broken);
+  const nlohmann::json j = analyze_tracking(pid, {});
+  EXPECT_EQ(j["pid"]["trials"], 3);
+  EXPECT_EQ(j["pid"]["ran"], 2);
+  EXPECT_EQ(j["pid"]["completed"], 0);
+  EXPECT_EQ(j["pid"]["error_cm"]["n"], 1);
+  EXPECT_FALSE(j.contains("welch"));
+}
+
+TEST(ExperimentAnalysis, ThePapersOwnNumbers) {
+  const nlohmann::json c = paper_consistency();
+  const double h_pid = 2.009575234 * 0.34 / std::sqrt(50.0), h_onoff = 2.009575234 * 0.52 / std::sqrt(50.0);
+  EXPECT_NEAR(c["pid_ci_implied"][0].get<double>(), 1.18 - h_pid, 1e-6);  // 1.0834, printed 1.06
+  EXPECT_NEAR(c["pid_ci_implied"][1].get<double>(), 1.18 + h_pid, 1e-6);  // 1.2766, printed 1.30
+  EXPECT_NEAR(c["onoff_ci_implied"][0].get<double>(), 2.08 - h_onoff, 1e-6);
+  EXPECT_NEAR(c["cohens_d_implied"].get<double>(), 0.9 / std::sqrt((0.52 * 0.52 + 0.34 * 0.34) / 2), 1e-9);  // 2.049
+  EXPECT_NEAR(c["welch"]["t"].get<double>(), 10.24315771, 1e-6);
+  EXPECT_NEAR(c["welch"]["df"].get<double>(), 84.42234647, 1e-6);  // printed 98: the pooled test's
+  EXPECT_EQ(c["pooled"]["df"], 98);
+  EXPECT_LT(c["welch"]["p_one_tailed"].get<double>(), 1e-15);
+  EXPECT_NEAR(c["improvement_mean_pct_implied"].get<double>(), 43.269, 1e-3);
+  EXPECT_NEAR(c["improvement_sd_pct_implied"].get<double>(), 34.615, 1e-3);
+  EXPECT_NEAR(c["power_weighted_ma_implied"].get<double>(), 407.8, 1e-9);  // printed 412
+  EXPECT_NEAR(c["power_duty_sum_pct"].get<double>(), 100, 1e-9);
+  EXPECT_NEAR(c["power_runtime_h_at_printed_ma"].get<double>(), 2200 / 412.0, 1e-9);  // 5.34, printed 5.2
+  EXPECT_NEAR(c["detection_mean_of_rows_pct"].get<double>(), 95.75, 1e-9);  // printed overall 96.7
+  // Table VII's intervals do follow from its means and SDs.
+  EXPECT_NEAR(c["fsm_ci"][0]["implied"][0].get<double>(), 1.157370, 1e-6);
+  EXPECT_NEAR(c["fsm_ci"][3]["implied"][1].get<double>(), 3.727357, 1e-6);
+}
+
+TEST(ExperimentAnalysis, BenchCountsPings) {
+  std::vector<TrialRecord> r(2);
+  r[0].window_pings.pings = 40;
+  r[0].window_pings.correct = 40;
+  r[0].window_pings.longest_correct_run = 40;
+  r[0].window_pings.first_near_t_s = 0.05;
+  r[0].events.detect_s = 0.15;
+  r[0].events.avoid_s = 0.25;
+  r[1].window_pings.pings = 40;
+  r[1].window_pings.correct = 38;
+  r[1].window_pings.longest_correct_run = 2;
+  r[0].obstacle_mm = 250;
+  const nlohmann::json j = analyze_bench(20, r);
+  EXPECT_DOUBLE_EQ(j["detection_pct"].get<double>(), 97.5);
+  EXPECT_DOUBLE_EQ(j["debounced_pct"].get<double>(), 50);
+  EXPECT_DOUBLE_EQ(j["recognized_pct"].get<double>(), 50);
+  EXPECT_EQ(j["reaction_ms"]["n"], 1);
+  EXPECT_NEAR(j["reaction_ms"]["mean"].get<double>(), 200, 1e-9);
+  EXPECT_DOUBLE_EQ(j["threshold_cm"].get<double>(), 25);
+}
+
+TEST(ExperimentAnalysis, PowerWeightsThePapersCurrents) {
+  TrialRecord t;
+  t.mode_s = {60, 25, 8, 5, 2};  // the paper's duty, in seconds
+  const nlohmann::json j = analyze_power({t});
+  EXPECT_NEAR(j["weighted_ma"].get<double>(), 407.8, 1e-9);
+  EXPECT_NEAR(j["modes"][1]["duty_pct"].get<double>(), 25, 1e-9);
+  EXPECT_NEAR(j["runtime_h"].get<double>(), 2200 / 407.8, 1e-9);
+}
+
+TEST(ExperimentAnalysis, FsmIntervalsAndSuccess) {
+  std::vector<TrialRecord> enc(2);
+  for (TrialRecord& t : enc) {
+    t.events.detect_s = 5.0;
+    t.events.avoid_s = 5.1;
+    t.events.reverse_s = 6.1;
+    t.events.recover_s = 8.0;
+    t.events.reacquire_s = 9.0;
+    t.threshold_cross_s = 4.85;
+    t.stop_gap_cm = 12;
+    t.obstacle_avoided = true;
+    t.completed = true;
+  }
+  enc[1].collisions = 1;
+  enc[1].obstacle_avoided = false;
+  std::vector<TrialRecord> loss(1);
+  loss[0].events.search_s = 3;
+  loss[0].events.found_s = 3.4;
+  loss[0].completed = true;
+  const nlohmann::json j = analyze_fsm(enc, loss);
+  EXPECT_NEAR(j["detect_to_avoid"]["s"]["mean"].get<double>(), 1.1, 1e-12);
+  EXPECT_DOUBLE_EQ(j["detect_to_avoid"]["success_pct"].get<double>(), 100);
+  EXPECT_NEAR(j["avoid_completion"]["s"]["mean"].get<double>(), 2.9, 1e-12);
+  EXPECT_DOUBLE_EQ(j["avoid_completion"]["success_pct"].get<double>(), 50);
+  EXPECT_DOUBLE_EQ(j["reacquisition"]["success_pct"].get<double>(), 50);
+  EXPECT_NEAR(j["threshold_to_brake_ms"]["mean"].get<double>(), 250, 1e-9);
+  EXPECT_NEAR(j["recovery"]["s"]["mean"].get<double>(), 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(j["recovery"]["success_pct"].get<double>(), 100);
+}
+
+}  // namespace

@@ -1,0 +1,132 @@
+#include "sim/experiment/protocol.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "sim/error.h"
+#include "sim/experiment/tracks.h"
+#include "sim/world/track.h"
+
+namespace {
+
+using namespace lmsim;
+using namespace lmsim::experiment;
+
+std::vector<ConfigRef> both() { return {resolve_config("paper"), resolve_config("tuned")}; }
+
+TEST(ExperimentProtocol, TrackingGroupsAsThePaper) {
+  const Plan plan = plan_experiment("tracking", Protocol::full(), both(), "fw.elf", 1);
+  struct Case {
+    const char* name;
+    size_t n;
+  };
+  const Case cases[] = {{"tracking/paper/pid", 50},    {"tracking/paper/onoff", 50}, {"tracking/tuned/pid", 50},
+                        {"tracking/tuned/onoff", 50},  {"tracking/tuned/fig-pid", 10},
+                        {"tracking/tuned/fig-onoff", 10}};
+  for (const Case& c : cases) {
+    const Group* g = plan.find(c.name);
+    ASSERT_NE(g, nullptr) << c.name;
+    EXPECT_EQ(g->trials.size(), c.n) << c.name;
+  }
+  const Group* pid = plan.find("tracking/tuned/pid");
+  EXPECT_EQ(pid->trials[0].base_pwm, 150);
+  EXPECT_EQ(pid->trials[0].controller, "pid");
+  EXPECT_EQ(plan.find("tracking/tuned/onoff")->trials[0].controller, "onoff");
+  EXPECT_EQ(pid->trials[0].config, "tuned");
+  EXPECT_EQ(plan.find("tracking/paper/pid")->trials[0].config, "paper");
+}
+
+TEST(ExperimentProtocol, TrialIMeetsEveryConditionWithTheSameSeed) {
+  const Plan plan = plan_experiment("all", Protocol::quick_protocol(), both(), "fw.elf", 7);
+  for (const Group& g : plan.groups) {
+    std::set<uint32_t> seeds;
+    for (size_t i = 0; i < g.trials.size(); ++i) {
+      EXPECT_EQ(g.trials[i].seed, 7000u + i) << g.name;
+      seeds.insert(g.trials[i].seed);
+    }
+    EXPECT_EQ(seeds.size(), g.trials.size()) << g.name;
+  }
+  EXPECT_EQ(trial_seed(3, 12), 3012u);
+}
+
+TEST(ExperimentProtocol, TableVsPwm150RowIsTheSameTrialAsTableIV) {
+  const Plan plan = plan_experiment("all", Protocol::full(), both(), "fw.elf", 1);
+  const Group* iv = plan.find("tracking/tuned/pid");
+  const Group* v = plan.find("speed/tuned/pwm150");
+  ASSERT_TRUE(iv && v);
+  EXPECT_EQ(v->trials.size(), 40u);
+  for (size_t i = 0; i < v->trials.size(); ++i) EXPECT_EQ(spec_key(v->trials[i]), spec_key(iv->trials[i]));
+  EXPECT_NE(spec_key(plan.find("speed/tuned/pwm175")->trials[0]), spec_key(iv->trials[0]));
+}
+
+TEST(ExperimentProtocol, BenchPlacesTheBoxDCmAheadOfTheSonar) {
+  const Plan plan = plan_experiment("obstacle", Protocol::full(), both(), "fw.elf", 1);
+  for (int d : {10, 20, 30, 40}) {
+    const Group* g = plan.find("obstacle/tuned/d" + std::to_string(d));
+    ASSERT_NE(g, nullptr);
+    EXPECT_EQ(g->trials.size(), 25u);
+    const TrialSpec& s = g->trials[0];
+    EXPECT_TRUE(s.held);
+    EXPECT_EQ(s.window_s, 2.0);
+    const world::Track t = world::Track::from_json_text(s.track_json, "bench");
+    ASSERT_EQ(t.obstacles().size(), 1u);
+    const world::Obstacle& o = t.obstacles()[0];
+    EXPECT_NEAR(o.centre.x_cm - o.depth_cm / 2 - sonar_ahead_of_axle_cm(), d, 1e-9);
+  }
+  EXPECT_NE(plan.find("obstacle/paper/clear"), nullptr);
+}
+
+TEST(ExperimentProtocol, LineLossCornersComeFromTheSeed) {
+  const Plan plan = plan_experiment("fsm", Protocol::full(), both(), "fw.elf", 1);
+  const Group* a = plan.find("fsm/paper/lineloss");
+  const Group* b = plan.find("fsm/tuned/lineloss");
+  ASSERT_TRUE(a && b);
+  int left = 0;
+  for (size_t i = 0; i < a->trials.size(); ++i) {
+    EXPECT_EQ(a->trials[i].track_json, b->trials[i].track_json);  // the same corner for both
+    const world::Track t = world::Track::from_json_text(a->trials[i].track_json, "hairpin");
+    const double deg = world::rad_to_deg(t.spec().segments[1].angle_rad);
+    EXPECT_GE(std::fabs(deg), 100);
+    EXPECT_LE(std::fabs(deg), 125);
+    left += deg > 0;
+  }
+  EXPECT_GT(left, 10);
+  EXPECT_LT(left, 40);
+  EXPECT_EQ(plan.find("fsm/tuned/encounter")->trials.size(), 50u);
+}
+
+TEST(ExperimentProtocol, AblationsHaveBaselinesAndFiles) {
+  const Plan plan = plan_experiment("ablation", Protocol::full(), both(), "fw.elf", 1);
+  for (const char* base : {"ablation/tuned/tracking", "ablation/tuned/encounter", "ablation/tuned/lineloss-unrecoverable"})
+    EXPECT_NE(plan.find(base), nullptr) << base;
+  for (const Ablation& a : ablations()) {
+    const Group* g = plan.find("ablation/" + a.config + "/" + a.protocol);
+    ASSERT_NE(g, nullptr) << a.config;
+    EXPECT_EQ(g->trials.size(), a.protocol == "encounter" ? 50u : 10u);
+    EXPECT_EQ(g->trials[0].config, configs_dir() + "/" + a.config + ".json");
+  }
+}
+
+TEST(ExperimentProtocol, QuickIsSmall) {
+  const Plan full = plan_experiment("all", Protocol::full(), both(), "fw.elf", 1);
+  const Plan quick = plan_experiment("all", Protocol::quick_protocol(), both(), "fw.elf", 1);
+  size_t nf = 0, nq = 0;
+  for (const Group& g : full.groups) nf += g.trials.size();
+  for (const Group& g : quick.groups) nq += g.trials.size();
+  EXPECT_EQ(full.groups.size(), quick.groups.size());
+  EXPECT_LT(nq * 8, nf);
+}
+
+TEST(ExperimentProtocol, ConfigurationsAndNames) {
+  EXPECT_EQ(resolve_config("tuned").path, "tuned");
+  const ConfigRef c = resolve_config("tuned-binary");
+  EXPECT_EQ(c.label, "tuned-binary");
+  EXPECT_EQ(c.path, configs_dir() + "/tuned-binary.json");
+  EXPECT_EQ(resolve_config(c.path).label, "tuned-binary");
+  EXPECT_THROW(resolve_config("no-such-config"), SimError);
+  EXPECT_THROW(resolve_config("/no/such.json"), SimError);
+  EXPECT_THROW(plan_experiment("tracks", Protocol::full(), both(), "fw.elf", 1), SimError);
+}
+
+}  // namespace
