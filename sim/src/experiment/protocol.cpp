@@ -2,10 +2,13 @@
 
 #include <sys/stat.h>
 
+#include <cstdio>
 #include <random>
 
+#include "core/config.h"
 #include "sim/error.h"
 #include "sim/experiment/tracks.h"
+#include "sim/twin/run_config.h"
 
 #ifndef LM_SOURCE_DIR
 #error "LM_SOURCE_DIR must name the source tree (for sim/configs)"
@@ -182,12 +185,14 @@ ConfigRef resolve_config(const std::string& name) {
   if (name == "tuned" || name == "paper") return ConfigRef{name, name};
   if (name.find('/') != std::string::npos || (name.size() > 5 && name.substr(name.size() - 5) == ".json")) {
     if (!file_exists(name)) throw SimError("--config: no such file '" + name + "'");
+    twin::load_run_config(name);  // a broken file is one error now, not one per trial
     return ConfigRef{stem(name), name};
   }
   const std::string path = configs_dir() + "/" + name + ".json";
   if (!file_exists(path))
     throw SimError("--config: '" + name + "' is neither a preset (tuned, paper), a file in " + configs_dir() +
                    ", nor a JSON file");
+  twin::load_run_config(path);
   return ConfigRef{name, path};
 }
 
@@ -205,6 +210,21 @@ const std::vector<std::string>& experiment_names() {
   return names;
 }
 
+namespace {
+
+// "100, 10, 10": the shipped Kp, Ki, Kd, from core/src/config.cpp.
+std::string shipped_gains_text() {
+  const lm::Config c = lm::tuned_config();
+  auto g = [](int32_t milli) {
+    char b[24];
+    std::snprintf(b, sizeof b, "%g", milli / 1000.0);
+    return std::string(b);
+  };
+  return g(c.kp_milli) + ", " + g(c.ki_milli) + ", " + g(c.kd_milli);
+}
+
+}  // namespace
+
 const std::vector<Ablation>& ablations() {
   static const std::vector<Ablation> list = {
       {"paper-steer", "tracking", "paper + the sign fixed"},
@@ -214,7 +234,7 @@ const std::vector<Ablation>& ablations() {
       {"tuned-samples-1", "tracking", "samples 1 (paper) instead of 5"},
       {"tuned-binary", "tracking", "binary sensors (paper) instead of weighted"},
       {"tuned-steer-away", "tracking", "the printed sign (paper)"},
-      {"tuned-paper-gains", "tracking", "Kp 4.8, Ki 22, Kd 0.18 (paper) instead of 100, 10, 5"},
+      {"tuned-paper-gains", "tracking", "Kp 4.8, Ki 22, Kd 0.18 (paper) instead of " + shipped_gains_text()},
       {"tuned-no-cond-int", "tracking", "no conditional integration (paper)"},
       {"tuned-no-turn-slow", "tracking", "no turn slow-down (paper)"},
       {"tuned-obstacle-200", "encounter", "obstacle threshold 20 cm (paper) instead of 25 cm"},

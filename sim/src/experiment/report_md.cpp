@@ -8,6 +8,16 @@
 namespace lmsim::experiment {
 namespace {
 
+// A path under the source tree as the reader's checkout would name it.
+std::string source_relative(const std::string& path) {
+  const std::string src = std::string(LM_SOURCE_DIR) + "/";
+  return path.rfind(src, 0) == 0 ? path.substr(src.size()) : path;
+}
+
+}  // namespace
+
+namespace {
+
 using nlohmann::json;
 using namespace md;
 
@@ -25,7 +35,7 @@ void header(Doc& d, const json& r) {
        "quoting a figure.\n\n";
   d << "| run | |\n|---|---|\n";
   d << "| command | `" << m.value("command", std::string()) << "` |\n";
-  d << "| firmware | `" << m.value("elf", std::string()) << "` (" << m.value("elf_fingerprint", std::string()) << ") |\n";
+  d << "| firmware | `" << source_relative(m.value("elf", std::string())) << "` (" << m.value("elf_fingerprint", std::string()) << ") |\n";
   d << "| seeds | base seed " << m["base_seed"].get<int>() << ": trial *i* of every group uses seed " << m["base_seed"].get<int>()
     << " x 1000 + *i*, so trial *i* is the same robot (sensor levels, motor spread, start pose, noise, ambient light) "
        "under every controller, configuration and speed |\n";
@@ -152,7 +162,7 @@ void reproduce(Doc& d, const json& r) {
   d << "## Reproducing\n\n";
   d << "```sh\n"
        "cmake --preset host && cmake --build build/host -j    # lmsim\n"
-       "make firmware                                         # build/avr/bin/linemaster.elf\n"
+       "make avr                                              # build/avr/bin/linemaster.elf\n"
        "build/host/bin/lmsim experiment all --out docs/results   # this page and docs/results/*.png\n"
        "build/host/bin/lmsim experiment all --quick             # the same in under a minute, a few trials each\n"
        "build/host/bin/lmsim experiment tracking --trials 10 --config tuned --config tuned-binary   # any comparison\n"

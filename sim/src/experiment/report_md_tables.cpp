@@ -3,6 +3,7 @@
 // results; where a sentence depends on which way a result went, both ways are
 // written out.
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <vector>
 
@@ -120,7 +121,38 @@ std::map<std::string, std::string> params_of(const json& r, const std::string& c
   std::map<std::string, std::string> p;
   const json& v = at(r, {"pictures"});
   if (v.contains(config + "/paper-track")) v[config + "/paper-track"]["params"].get_to(p);
+  // The calibration (white_l, black_r, th_r, ...) is measured on each robot, not configured.
+  for (auto it = p.begin(); it != p.end();) {
+    const std::string& k = it->first;
+    const bool calibration = k.rfind("white_", 0) == 0 || k.rfind("black_", 0) == 0 || k.rfind("th_", 0) == 0;
+    it = calibration ? p.erase(it) : std::next(it);
+  }
   return p;
+}
+
+// "The error grows with speed as in the paper (0.52 to 1.47 cm)", or says where it does not.
+std::string error_trend(const json& rows) {
+  std::vector<double> e;
+  std::string all;
+  for (const json& row : rows) {
+    e.push_back(num(row, {"error_cm", "mean"}));
+    all += (all.empty() ? "" : " / ") + fixed(e.back(), 2);
+  }
+  bool steady = true;
+  for (size_t i = 1; i < e.size(); ++i) steady = steady && e[i] >= e[i - 1];
+  if (steady) return "The error grows with speed as in the paper (" + all + " cm)";
+  return "The error is higher at the top speeds than at PWM 100 but does not grow steadily as in the paper (" + all +
+         " cm at PWM 100 / 125 / 150 / 175 / 200)";
+}
+
+// "R15 right 135 deg at s = 13.2 m (4), a straight (2)": where a speed row's failed trials ended.
+std::string failure_places(const json& row) {
+  std::string out;
+  const json& places = at(row, {"failure_places"});
+  if (places.is_object())
+    for (auto it = places.begin(); it != places.end(); ++it)
+      out += (out.empty() ? "" : ", ") + it.key() + " (" + std::to_string(it->get<int>()) + ")";
+  return out.empty() ? "none" : out;
 }
 
 std::string tracking_row(const std::string& source, const std::string& control, const json& g) {
@@ -277,13 +309,17 @@ void tracking_section(Doc& d, const json& r) {
   const json& fg = at(t, {"tuned", "figure"});
   if (fg.is_object()) {
     const double p = num(fg, {"pid", "rmse_cm", "mean"}), o = num(fg, {"onoff", "rmse_cm", "mean"});
-    d << "On this short track the tuned PID's RMSE is " << (p < o ? "below" : "above") << " the on-off's (" << fixed(p, 2)
+    const double tol = 0.05;  // cm: closer than this is the same figure at this n
+    d << "On this short track the tuned PID's RMSE is "
+      << (std::fabs(p - o) < tol ? "about the same as" : p < o ? "below" : "above") << " the on-off's (" << fixed(p, 2)
       << " vs " << fixed(o, 2) << " cm). ";
-    if (p >= o)
-      d << "The PID with the shipped gains keeps the robot in a limit cycle of about +-1.5 cm at ~0.6 s (the same relay "
-           "behaviour the [tuning](#ziegler-nichols-on-the-twin-lmsim-tune) finds), which the signed RMSE counts in full; "
-           "the on-off's smaller +-60 PWM steps cycle with a smaller amplitude on the straights. Over the whole course, "
-           "with its 15 cm curves, the PID's mean error is lower (Table IV). ";
+    if (p > o - tol) {
+      const double tp = num(t, {"tuned", "pid", "error_cm", "mean"}), to = num(t, {"tuned", "onoff", "error_cm", "mean"});
+      d << "Both controllers zig-zag across the dead zone between the sensors (a centred 2 cm line leaves 0.5 cm of "
+           "white under each, where neither sensor sees it), which the signed RMSE counts in full, and ten seconds hold "
+           "only two curves. Over the whole course the PID's mean error is "
+        << (tp < to ? "lower" : "not lower") << " (" << fixed(tp, 2) << " vs " << fixed(to, 2) << " cm, Table IV). ";
+    }
     d << "The paper's Fig. shows a PID that stays within 0.6 cm and an on-off that swings +-2.5 cm; the twin shows "
          "neither so smooth a PID nor so poor an on-off. Its 11 plotted points at 1 s intervals cannot show a cycle "
          "shorter than 2 s.\n\n";
@@ -320,13 +356,14 @@ void speed_section(Doc& d, const json& r) {
       << " m/s at PWM 100 / 150 / 200 against 0.25 / 0.40 / 0.55) because the motor model was fitted to that table; "
          "it falls short at the top because the turn slow-down and the PID's steering take speed even on the straight. "
          "Over the whole course the robot is slower (" << mean(t[2]["course_speed_m_s"]) << " m/s at PWM 150): it slows "
-         "down in every curve. The error grows with speed as in the paper (" << mean(t[0]["error_cm"]) << " to "
-      << mean(t[4]["error_cm"]) << " cm), but completion falls: " << frac(t[3]) << " at PWM 175 and " << frac(t[4])
-      << " at PWM 200. The failures are in the 15 cm curves (the first one at s = 13.2 m and the last two): at 0.47-0.55 m/s "
-         "the 20 Hz loop sees the line move 2.4-2.8 cm between two samples, nearly the sensor spacing, and the robot "
-         "overshoots the curve and loses the line. The paper reports its errors up to 0.55 m/s without saying whether "
-         "every run finished; the twin says that at the two highest speeds a 15 cm radius is not reliably followed with "
-         "this sensor layout and loop rate. A failed trial's error only counts the frames before the failure, so the "
+         "down in every curve. " << error_trend(t) << ", and completion falls: " << frac(t[3]) << " at PWM 175 and " << frac(t[4])
+      << " at PWM 200. Where the failed trials lost the line for good: " << failure_places(t[3]) << " at PWM 175; "
+      << failure_places(t[4]) << " at PWM 200. At 0.45-0.55 m/s the 20 Hz loop sees the line move 2.2-2.8 cm between "
+         "two samples, nearly the sensor spacing, so a curve exit or a swing on the following straight can carry both "
+         "sensors past the tape. The paper reports its errors up to 0.55 m/s without saying whether every run finished; "
+         "the twin says that at the two highest speeds this sensor layout and loop rate do not reliably hold the line "
+         "with the shipped gains, which were chosen at PWM 150. A failed trial's error only counts the frames before "
+         "the failure, so the "
          "error columns at 175 and 200 understate the difficulty.\n\n";
   }
   if (s.contains("paper"))
@@ -422,8 +459,10 @@ void fsm_section(Doc& d, const json& r) {
     return std::to_string(v["reached"].get<int>()) + "/" + std::to_string(v["encounters"].get<int>());
   });
   line("DETECT to the brake (s)", [](const json& v) { return mean(v["detect_to_brake"]["s"]); });
-  line("sonar within the threshold to the brake (ms)",
-       [](const json& v) { return mean_sd(v["threshold_to_brake_ms"], 0) + " " + ci(v["threshold_to_brake_ms"], 0); });
+  line("sonar within the threshold to the brake (ms)", [](const json& v) {
+    const std::string m = mean_sd(v["threshold_to_brake_ms"], 0);
+    return m == "-" ? m : m + " " + ci(v["threshold_to_brake_ms"], 0);
+  });
   line("front of the robot to the box at the stop (cm)", [](const json& v) { return mean_sd(v["stop_gap_cm"], 1); });
   line("touched the box", [](const json& v) { return pct(v["encounters_with_contact_pct"].get<double>()); });
   line("manoeuvre looped (box still seen)", [](const json& v) { return pct(v["encounters_looped_pct"].get<double>()); });

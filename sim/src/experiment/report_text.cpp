@@ -44,7 +44,7 @@ void tracking(std::ostream& out, const json& t) {
   row(out, {"source / control", "n", "done", "mean", "sd", "min", "max", "95% CI"}, w);
   using namespace paper;
   for (const auto* p : {&kOnOff, &kPid})
-    row(out, {std::string("paper ") + p->control, std::to_string(kTrackingN), "-", f("%.2f", p->mean_cm),
+    row(out, {std::string("printed ") + p->control, std::to_string(kTrackingN), "-", f("%.2f", p->mean_cm),
               f("%.2f", p->sd_cm), f("%.2f", p->min_cm), f("%.2f", p->max_cm),
               "[" + f("%.2f", p->ci_low_cm) + ", " + f("%.2f", p->ci_high_cm) + "]"},
         w);
@@ -70,7 +70,7 @@ void tracking(std::ostream& out, const json& t) {
           << " cm, on-off " << m(fg["onoff"]["rmse_cm"]) << " cm  (paper 0.32 / 1.84)\n";
     }
   }
-  out << "    paper: improvement 43.3 % / 34.6 %, p < 0.001, df 98, d 2.34\n";
+  out << "    printed: improvement 43.3 % / 34.6 %, p < 0.001, df 98, d 2.34\n";
 }
 
 void speed(std::ostream& out, const json& s) {
@@ -78,7 +78,7 @@ void speed(std::ostream& out, const json& s) {
   const std::vector<int> w = {16, 5, 5, 8, 9, 8, 7, 7, 8, 8};
   row(out, {"source", "PWM", "n", "done", "v_str m/s", "v_run", "mean cm", "sd cm", "max cm", "RMSE cm"}, w);
   for (const auto& p : paper::kSpeed)
-    row(out, {"paper", std::to_string(p.pwm), "40", "-", f("%.2f", p.speed_m_s), "-", f("%.2f", p.mean_cm),
+    row(out, {"printed", std::to_string(p.pwm), "40", "-", f("%.2f", p.speed_m_s), "-", f("%.2f", p.mean_cm),
               f("%.2f", p.sd_cm), f("%.1f", p.max_cm), f("%.2f", p.rmse_cm)},
         w);
   for (auto it = s.begin(); it != s.end(); ++it)
@@ -97,7 +97,7 @@ void obstacle(std::ostream& out, const json& o) {
   const std::vector<int> w = {16, 5, 5, 8, 8, 9, 11, 11, 18};
   row(out, {"source", "d cm", "n", "detect%", "FP %", "DETECT%", "brake %", "react ms", "react 95% CI"}, w);
   for (const auto& p : paper::kObstacle)
-    row(out, {"paper", std::to_string(p.distance_cm), "25", f("%.1f", p.detection_pct),
+    row(out, {"printed", std::to_string(p.distance_cm), "25", f("%.1f", p.detection_pct),
               f("%.1f", p.false_positive_pct), "-", f("%.0f", p.response_ms), "-",
               "[" + f("%.1f", p.ci_low_ms) + ", " + f("%.1f", p.ci_high_ms) + "]"},
         w);
@@ -121,7 +121,7 @@ void fsm(std::ostream& out, const json& s) {
   const std::vector<int> w = {16, 22, 7, 7, 9, 16};
   row(out, {"source", "metric", "mean", "sd", "success", "95% CI"}, w);
   for (const auto& p : paper::kFsm)
-    row(out, {"paper", p.metric, f("%.2f", p.mean_s), f("%.2f", p.sd_s), f("%.0f%%", p.success_pct),
+    row(out, {"printed", p.metric, f("%.2f", p.mean_s), f("%.2f", p.sd_s), f("%.0f%%", p.success_pct),
               "[" + f("%.2f", p.ci_low_s) + ", " + f("%.2f", p.ci_high_s) + "]"},
         w);
   const std::pair<const char*, const char*> rows[] = {{"detect_to_avoid", "Detect to avoid"},
@@ -141,7 +141,7 @@ void fsm(std::ostream& out, const json& s) {
 void power(std::ostream& out, const json& p) {
   out << "\nTable VIII - duty per operating mode (paper's currents), weighted current and runtime\n";
   const std::vector<int> w = {24, 9, 9, 9};
-  std::vector<std::string> head = {"mode", "mA", "paper %"};
+  std::vector<std::string> head = {"mode", "mA", "printed %"};
   for (auto it = p.begin(); it != p.end(); ++it) head.push_back(it.key() + " %");
   row(out, head, w);
   for (size_t i = 0; i < paper::kPower.size(); ++i) {

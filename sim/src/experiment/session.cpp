@@ -64,7 +64,7 @@ namespace {
 void require_elf(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   char magic[4] = {0, 0, 0, 0};
-  if (!f || !f.read(magic, 4)) throw SimError(path + ": firmware not found or empty (build it: make firmware)");
+  if (!f || !f.read(magic, 4)) throw SimError(path + ": firmware not found or empty (build it: make avr)");
   if (magic[0] != 0x7f || magic[1] != 'E' || magic[2] != 'L' || magic[3] != 'F')
     throw SimError(path + ": not an ELF file (expected the firmware's .elf, e.g. build/avr/bin/linemaster.elf)");
 }

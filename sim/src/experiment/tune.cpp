@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/config.h"
 #include "core/ziegler_nichols.h"
 #include "sim/experiment/analysis.h"
 #include "sim/experiment/paper_values.h"
@@ -141,7 +142,9 @@ std::vector<GainSet> gain_sets(const TuneFinding& f) {
   }
   s.push_back(GainSet{"paper-zn", paper::kZnKp, paper::kZnKi, paper::kZnKd, "the paper's ZN gains"});
   s.push_back(GainSet{"paper-fine", paper::kFineKp, paper::kFineKi, paper::kFineKd, "the paper's fine-tuned gains"});
-  s.push_back(GainSet{"shipped", 100, 10, 5, "the tuned default"});
+  const lm::Config shipped = lm::tuned_config();
+  s.push_back(GainSet{"shipped", shipped.kp_milli / 1000.0, shipped.ki_milli / 1000.0, shipped.kd_milli / 1000.0,
+                      "the tuned default"});
   return s;
 }
 

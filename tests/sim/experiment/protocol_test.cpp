@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
 
 #include "sim/error.h"
@@ -126,6 +127,14 @@ TEST(ExperimentProtocol, ConfigurationsAndNames) {
   EXPECT_EQ(resolve_config(c.path).label, "tuned-binary");
   EXPECT_THROW(resolve_config("no-such-config"), SimError);
   EXPECT_THROW(resolve_config("/no/such.json"), SimError);
+  const std::string broken = ::testing::TempDir() + "broken_config.json";
+  std::ofstream(broken) << "{\"defaults\": \"tuned\", \"set\": {\"kp\": 5";
+  try {
+    resolve_config(broken);
+    ADD_FAILURE() << "a broken config file was accepted";
+  } catch (const SimError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken_config.json: not valid JSON"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(plan_experiment("tracks", Protocol::full(), both(), "fw.elf", 1), SimError);
 }
 
