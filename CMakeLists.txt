@@ -29,8 +29,10 @@ else()
   option(LM_SANITIZE "Build unit tests with AddressSanitizer + UBSan" ON)
   add_library(lm_sanitize INTERFACE)
   if(LM_SANITIZE)
+    # -Og -g1 (after the build type's -O2 -g, so they win): the sanitized copies compile about
+    # three times faster, still with file:line in every sanitizer report.
     target_compile_options(lm_sanitize INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                 -fno-sanitize-recover=undefined)
+                                                 -fno-sanitize-recover=undefined -Og -g1)
     target_link_options(lm_sanitize INTERFACE -fsanitize=address,undefined)
   endif()
   if(NOT CMAKE_BUILD_TYPE)
