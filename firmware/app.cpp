@@ -88,12 +88,16 @@ const char* cal_source_name(uint8_t source) {
 
 // ---------------------------------------------------------------- boot
 
+// "; other copy bad-crc": a settings copy that is neither valid nor erased,
+// which is what a reset during `save` leaves (the copy before it was loaded).
+void App::put_other_copy(Text& t) const {
+  if (last_load_ != LoadResult::Ok || slot_.other == LoadResult::Ok || slot_.other == LoadResult::Empty) return;
+  t.put_flash(LM_F("; other copy ")).put_flash(load_result_flash_name(slot_.other));
+}
+
 void App::boot(uint8_t reset_flags) {
   settings_ = default_settings();
-  uint8_t bytes[kRecordMaxSize];
-  const uint16_t n = record_size();
-  board::eeprom_read(0, bytes, n);
-  last_load_ = record_decode(bytes, n, &settings_);
+  last_load_ = record_load(&board::eeprom_read, &settings_, &slot_);
   cal_source_ = last_load_ == LoadResult::Ok ? CalSource::Eeprom : CalSource::Default;
   apply_settings();
 
@@ -105,6 +109,7 @@ void App::boot(uint8_t reset_flags) {
   Text e(buf, sizeof buf);
   e.put_flash(LM_F("# eeprom: ")).put_flash(load_result_flash_name(last_load_));
   e.put_flash(last_load_ == LoadResult::Ok ? LM_F(", settings loaded") : LM_F(", using built-in defaults"));
+  put_other_copy(e);
   send(e);
 }
 
@@ -125,6 +130,9 @@ void App::poll() {
     g_saving = nullptr;
     char buf[kReplyMax];
     Text t(buf, sizeof buf);
+    slot_.copy = saving_copy_;
+    slot_.generation = record_next_generation(slot_);
+    slot_.other = LoadResult::Ok;
     t.put_flash(LM_F("OK saved ")).put_u32(record_size()).put_flash(LM_F(" B crc=")).put_hex16(encoder_.crc());
     send(t);
   }
@@ -419,9 +427,10 @@ void App::finish_cal_black() {
 
 void App::cmd_save() {
   if (busy_reply()) return;
-  encoder_.begin(&settings_);
+  saving_copy_ = record_next_copy(slot_);
+  encoder_.begin(&settings_, record_next_generation(slot_));
   g_saving = this;
-  if (!board::eeprom_write(0, encoder_.size(), &App::next_record_byte)) {
+  if (!board::eeprom_write(record_address(saving_copy_), encoder_.size(), &App::next_record_byte)) {
     g_saving = nullptr;
     return reply(false, kBusySaving);
   }
@@ -432,17 +441,17 @@ uint8_t App::next_record_byte(uint16_t /*index*/) { return g_saving ? g_saving->
 
 void App::cmd_load() {
   if (busy_reply()) return;
-  uint8_t bytes[kRecordMaxSize];
-  const uint16_t n = record_size();
-  board::eeprom_read(0, bytes, n);
-  const LoadResult r = record_decode(bytes, n, &settings_);
+  RecordSlot where;
+  const LoadResult r = record_load(&board::eeprom_read, &settings_, &where);
   char buf[kReplyMax];
   Text t(buf, sizeof buf);
   if (r == LoadResult::Ok) {
     last_load_ = r;
+    slot_ = where;
     cal_source_ = CalSource::Eeprom;
     apply_settings();
     t.put_flash(LM_F("OK loaded"));
+    put_other_copy(t);
   } else {
     t.put_flash(LM_F("ERR eeprom ")).put_flash(load_result_flash_name(r)).put_flash(LM_F("; settings unchanged"));
   }

@@ -75,6 +75,7 @@ class App {
   void finish_cal_white();
   void finish_cal_black();
   void apply_settings();
+  void put_other_copy(Text& t) const;
   bool busy_reply();  // replies ERR busy and returns true when a save or calibration is under way
 
 
@@ -97,6 +98,8 @@ class App {
   bool hang_requested_{};
   uint16_t drops_{};
   LoadResult last_load_{};
+  RecordSlot slot_{};       // the EEPROM copy in use; a save writes the other one
+  uint8_t saving_copy_{};   // the copy being written
   RecordEncoder encoder_{};
   uint32_t now_ms_{};
 };

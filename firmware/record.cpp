@@ -22,8 +22,9 @@ uint8_t record_payload_size() {
 
 uint16_t record_size() { return static_cast<uint16_t>(kRecordHeader + record_payload_size() + 2); }
 
-void RecordEncoder::begin(const Settings* s) {
+void RecordEncoder::begin(const Settings* s, uint8_t generation) {
   s_ = s;
+  generation_ = generation;
   payload_end_ = static_cast<uint16_t>(kRecordHeader + record_payload_size());
   pos_ = 0;
   param_ = 0;
@@ -38,6 +39,7 @@ uint8_t RecordEncoder::next() {
   else if (pos_ == 1) b = 'M';
   else if (pos_ == 2) b = kRecordVersion;
   else if (pos_ == 3) b = static_cast<uint8_t>(payload_end_ - kRecordHeader);  // cached: this runs in the EEPROM ISR
+  else if (pos_ == 4) b = generation_;
   else if (pos_ < payload_end) {
     ParamInfo info;
     param_info(param_, &info);
@@ -59,7 +61,7 @@ uint8_t RecordEncoder::next() {
   return b;
 }
 
-LoadResult record_decode(const uint8_t* bytes, uint16_t n, Settings* out) {
+LoadResult record_decode(const uint8_t* bytes, uint16_t n, Settings* out, uint8_t* generation) {
   if (n < kRecordHeader + 2) return LoadResult::BadLength;
   bool erased = true;
   for (uint16_t i = 0; i < kRecordHeader; ++i) erased = erased && bytes[i] == 0xFF;
@@ -88,6 +90,40 @@ LoadResult record_decode(const uint8_t* bytes, uint16_t n, Settings* out) {
     if (!param_set_raw(scratch, i, value)) return LoadResult::BadValue;
   }
   *out = scratch;
+  if (generation) *generation = bytes[4];
+  return LoadResult::Ok;
+}
+
+namespace {
+
+// True when generation a was written after b (mod 256: 0 follows 255).
+bool newer(uint8_t a, uint8_t b) { return static_cast<int8_t>(static_cast<uint8_t>(a - b)) > 0; }
+
+}  // namespace
+
+LoadResult record_load(void (*read)(uint16_t addr, uint8_t* dst, uint16_t n), Settings* out, RecordSlot* where) {
+  const uint16_t n = record_size();
+  uint8_t bytes[kRecordMaxSize];
+  LoadResult r[kRecordCopies];
+  uint8_t gen[kRecordCopies] = {0, 0};
+  for (uint8_t i = 0; i < kRecordCopies; ++i) {  // check both (into a scratch copy), then load the winner
+    Settings scratch = *out;
+    read(record_address(i), bytes, n);
+    r[i] = record_decode(bytes, n, &scratch, &gen[i]);
+  }
+  const bool ok0 = r[0] == LoadResult::Ok, ok1 = r[1] == LoadResult::Ok;
+  *where = RecordSlot{};
+  if (!ok0 && !ok1) {
+    where->copy = 1;
+    where->other = r[1];
+    return r[0] != LoadResult::Empty ? r[0] : r[1];
+  }
+  const uint8_t pick = ok0 && (!ok1 || !newer(gen[1], gen[0])) ? 0 : 1;
+  read(record_address(pick), bytes, n);
+  record_decode(bytes, n, out);
+  where->copy = pick;
+  where->generation = gen[pick];
+  where->other = r[1 - pick];
   return LoadResult::Ok;
 }
 

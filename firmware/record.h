@@ -1,11 +1,18 @@
-// The EEPROM record of lm::Settings: versioned, length-checked, CRC-protected.
+// The EEPROM record of lm::Settings: versioned, length-checked, CRC-protected,
+// kept in two copies so that a reset or power loss during `save` never loses
+// the settings saved before.
 //
 //   offset 0  'L' 'M'            magic
-//          2  kRecordVersion     bump whenever the parameter table changes
+//          2  kRecordVersion     bump whenever the parameter table or this layout changes
 //          3  payload length
-//          4  payload            every parameter in table order, little-endian,
+//          4  generation         +1 (mod 256) on every save; the newer valid copy wins
+//          5  payload            every parameter in table order, little-endian,
 //                                1/2/4 bytes by type (params.cpp)
-//          4+len  CRC-16/CCITT-FALSE of bytes 0..3+len, little-endian
+//          5+len  CRC-16/CCITT-FALSE of bytes 0..4+len, little-endian
+//
+// Copy 0 lives at EEPROM address 0, copy 1 at kRecordMaxSize. A save writes
+// the copy that was not loaded, so the loaded one stays intact until the new
+// one is complete.
 //
 // Writing streams the bytes one at a time (the EEPROM writes ~3.3 ms per byte
 // from its interrupt), so no copy of the record is kept in SRAM; loading decodes
@@ -13,10 +20,11 @@
 // passes.
 //
 //   lm::RecordEncoder enc;
-//   enc.begin(&settings);
-//   for (uint16_t i = 0; i < enc.size(); ++i) eeprom[i] = enc.next();
+//   enc.begin(&settings, generation);
+//   for (uint16_t i = 0; i < enc.size(); ++i) eeprom[record_address(slot) + i] = enc.next();
 //   lm::Settings loaded;
-//   lm::LoadResult r = lm::record_decode(eeprom, n, &loaded);
+//   lm::RecordSlot where;
+//   lm::LoadResult r = lm::record_load(&eeprom_read, &loaded, &where);
 #pragma once
 #include <stdint.h>
 
@@ -24,9 +32,12 @@
 
 namespace lm {
 
-constexpr uint8_t kRecordVersion = 2;
-constexpr uint8_t kRecordHeader = 4;
-constexpr uint8_t kRecordMaxSize = 128;
+constexpr uint8_t kRecordVersion = 3;
+constexpr uint8_t kRecordHeader = 5;
+constexpr uint8_t kRecordMaxSize = 128;  // also the distance between the two copies
+constexpr uint8_t kRecordCopies = 2;
+
+constexpr uint16_t record_address(uint8_t copy) { return static_cast<uint16_t>(copy * kRecordMaxSize); }
 
 uint16_t crc16_ccitt(uint16_t crc, uint8_t byte);
 uint8_t record_payload_size();
@@ -36,7 +47,7 @@ enum class LoadResult : uint8_t { Ok = 0, Empty, BadMagic, BadVersion, BadLength
 
 class RecordEncoder {
  public:
-  void begin(const Settings* s);
+  void begin(const Settings* s, uint8_t generation);
   uint8_t next();  // the next byte; after size() bytes it returns 0xFF
   uint16_t size() const { return record_size(); }
   uint16_t crc() const { return crc_; }
@@ -47,10 +58,29 @@ class RecordEncoder {
   uint16_t pos_ = 0;
   uint8_t param_ = 0;
   uint8_t byte_ = 0;
+  uint8_t generation_ = 0;
   uint16_t crc_ = 0;
 };
 
-// Decodes n bytes; on Ok *out holds the record's settings, otherwise *out is untouched.
-LoadResult record_decode(const uint8_t* bytes, uint16_t n, Settings* out);
+// Decodes n bytes; on Ok *out holds the record's settings (and *generation,
+// if given, its generation), otherwise both are untouched.
+LoadResult record_decode(const uint8_t* bytes, uint16_t n, Settings* out, uint8_t* generation = nullptr);
+
+// Where record_load found the settings, and what the other copy held. All
+// zero by default, so an App holding one stays in .bss (no flash image).
+struct RecordSlot {
+  uint8_t copy;        // the copy loaded; record_load sets 1 when none was, so the first save writes copy 0
+  uint8_t generation;  // its generation; 0 when none was loaded
+  LoadResult other;    // the other copy's result
+};
+
+// Reads both copies through read(addr, dst, n) and loads the newer valid one
+// into *out. Returns Ok, or when neither copy is valid the more telling of the
+// two failures (any failure beats Empty); *out is then untouched.
+LoadResult record_load(void (*read)(uint16_t addr, uint8_t* dst, uint16_t n), Settings* out, RecordSlot* where);
+
+// The copy and generation the next save writes.
+inline uint8_t record_next_copy(const RecordSlot& s) { return static_cast<uint8_t>(1 - s.copy); }
+inline uint8_t record_next_generation(const RecordSlot& s) { return static_cast<uint8_t>(s.generation + 1); }
 
 }  // namespace lm

@@ -45,7 +45,7 @@ class AppTest : public ::testing::Test {
 
   void store(const lm::Settings& s) {
     lm::RecordEncoder enc;
-    enc.begin(&s);
+    enc.begin(&s, 1);
     for (uint16_t i = 0; i < enc.size(); ++i) fake.eeprom[i] = enc.next();
   }
 
@@ -236,6 +236,43 @@ TEST_F(AppTest, SaveRunsInTheBackgroundAndRefusesChanges) {
   app.poll();
   EXPECT_EQ(fake.tx.rfind("OK saved ", 0), 0u);
   EXPECT_EQ(fake.eeprom_writes, 1);
+}
+
+TEST_F(AppTest, EachSaveWritesTheOtherCopy) {
+  boot();
+  cmd("set base_pwm 111");
+  cmd("save");
+  cmd("set base_pwm 122");
+  cmd("save");
+  lm::Settings copy0 = lm::default_settings(), copy1 = lm::default_settings();
+  ASSERT_EQ(lm::record_decode(&fake.eeprom[lm::record_address(0)], lm::record_size(), &copy0), lm::LoadResult::Ok);
+  ASSERT_EQ(lm::record_decode(&fake.eeprom[lm::record_address(1)], lm::record_size(), &copy1), lm::LoadResult::Ok);
+  EXPECT_EQ(copy0.config.base_pwm, 111);
+  EXPECT_EQ(copy1.config.base_pwm, 122);
+  cmd("set base_pwm 133");
+  cmd("save");  // back to copy 0
+  lm::App fresh;
+  fake.tx.clear();
+  fresh.boot(lm::kResetPowerOn);
+  EXPECT_EQ(fresh.settings().config.base_pwm, 133);
+  EXPECT_EQ(fake.lines().at(1), "# eeprom: ok, settings loaded");
+}
+
+// Power lost (or a reset) in the middle of `save`: the next boot has the
+// settings saved before, and says the newer copy is damaged.
+TEST_F(AppTest, AResetDuringSaveKeepsTheSettingsSavedBefore) {
+  boot();
+  cmd("set base_pwm 111");
+  cmd("save");
+  cmd("set base_pwm 122");
+  fake.eeprom_async = true;
+  cmd("save");
+  fake.cut_eeprom(20);
+  lm::App fresh;
+  fake.tx.clear();
+  fresh.boot(lm::kResetPowerOn);
+  EXPECT_EQ(fresh.settings().config.base_pwm, 111);
+  EXPECT_EQ(fake.lines().at(1), "# eeprom: ok, settings loaded; other copy bad-crc");
 }
 
 TEST_F(AppTest, LoadRejectsCorruption) {

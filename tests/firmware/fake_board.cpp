@@ -14,6 +14,15 @@ void FakeBoard::finish_eeprom() {
   }
 }
 
+void FakeBoard::cut_eeprom(uint16_t bytes) {
+  for (uint16_t i = 0; i < bytes && write_left > 0; ++i) {
+    eeprom.at(write_addr + write_index) = source(write_index);
+    ++write_index;
+    --write_left;
+  }
+  write_left = 0;
+}
+
 std::vector<std::string> FakeBoard::lines() const {
   std::vector<std::string> out;
   std::istringstream in(tx);

@@ -16,6 +16,7 @@ struct FakeBoard {
   int eeprom_writes = 0;
 
   void finish_eeprom();                // completes a pending background write
+  void cut_eeprom(uint16_t bytes);     // writes that many bytes of it, then power is lost
   std::vector<std::string> lines() const;
   void reset() { *this = FakeBoard(); }
 };

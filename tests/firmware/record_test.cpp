@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "params.h"
@@ -11,9 +12,9 @@ namespace {
 // CRC of "name:width," over the table; see LayoutPinnedToVersion.
 constexpr uint16_t kLayoutCrc = 57598;
 
-std::vector<uint8_t> encode(const lm::Settings& s) {
+std::vector<uint8_t> encode(const lm::Settings& s, uint8_t generation = 7) {
   lm::RecordEncoder enc;
-  enc.begin(&s);
+  enc.begin(&s, generation);
   std::vector<uint8_t> out;
   for (uint16_t i = 0; i < enc.size(); ++i) out.push_back(enc.next());
   EXPECT_EQ(enc.next(), 0xFF);  // past the end
@@ -43,9 +44,13 @@ TEST(Record, RoundTrip) {
   EXPECT_EQ(bytes[0], 'L');
   EXPECT_EQ(bytes[1], 'M');
   EXPECT_EQ(bytes[2], lm::kRecordVersion);
+  EXPECT_EQ(bytes[3], lm::record_payload_size());
+  EXPECT_EQ(bytes[4], 7);  // the generation
   lm::Settings out = lm::default_settings();
-  ASSERT_EQ(lm::record_decode(bytes.data(), static_cast<uint16_t>(bytes.size()), &out), lm::LoadResult::Ok);
+  uint8_t generation = 0;
+  ASSERT_EQ(lm::record_decode(bytes.data(), static_cast<uint16_t>(bytes.size()), &out, &generation), lm::LoadResult::Ok);
   EXPECT_TRUE(same(out, s));
+  EXPECT_EQ(generation, 7);
   EXPECT_EQ(out.config.temperature_dc, -105);
 }
 
@@ -97,16 +102,92 @@ TEST(Record, DistinctFailures) {
 // a build with other limits) is refused too.
 TEST(Record, OutOfRangeValueWithValidCrcIsRejected) {
   std::vector<uint8_t> bytes = encode(custom());
-  bytes[4] = 0xFF;  // tick_ms low byte -> 0x..FF, beyond 1000
-  bytes[5] = 0x7F;
+  const int h = lm::kRecordHeader;
+  bytes[h] = 0xFF;  // tick_ms low byte -> 0x..FF, beyond 1000
+  bytes[h + 1] = 0x7F;
   const uint8_t len = bytes[3];
   uint16_t crc = 0xFFFF;
-  for (int i = 0; i < 4 + len; ++i) crc = lm::crc16_ccitt(crc, bytes[i]);
-  bytes[4 + len] = static_cast<uint8_t>(crc);
-  bytes[5 + len] = static_cast<uint8_t>(crc >> 8);
+  for (int i = 0; i < h + len; ++i) crc = lm::crc16_ccitt(crc, bytes[i]);
+  bytes[h + len] = static_cast<uint8_t>(crc);
+  bytes[h + len + 1] = static_cast<uint8_t>(crc >> 8);
   lm::Settings out = lm::default_settings();
   EXPECT_EQ(lm::record_decode(bytes.data(), static_cast<uint16_t>(bytes.size()), &out), lm::LoadResult::BadValue);
   EXPECT_TRUE(same(out, lm::default_settings()));
+}
+
+// record_load over a 1 KB EEPROM image.
+std::vector<uint8_t> g_eeprom;
+void read_eeprom(uint16_t addr, uint8_t* dst, uint16_t n) {
+  for (uint16_t i = 0; i < n; ++i) dst[i] = g_eeprom.at(addr + i);
+}
+void put(uint8_t copy, const std::vector<uint8_t>& record) {
+  std::copy(record.begin(), record.end(), g_eeprom.begin() + lm::record_address(copy));
+}
+lm::Settings with_kp(int32_t kp_milli) {
+  lm::Settings s = lm::default_settings();
+  s.config.kp_milli = kp_milli;
+  return s;
+}
+
+TEST(RecordLoad, BothCopiesErasedIsEmptyAndTheFirstSaveGoesToCopy0) {
+  g_eeprom.assign(1024, 0xFF);
+  lm::Settings out = with_kp(1000);
+  lm::RecordSlot where;
+  EXPECT_EQ(lm::record_load(&read_eeprom, &out, &where), lm::LoadResult::Empty);
+  EXPECT_EQ(out.config.kp_milli, 1000);
+  EXPECT_EQ(lm::record_next_copy(where), 0);
+  EXPECT_EQ(lm::record_next_generation(where), 1);
+}
+
+TEST(RecordLoad, TheNewerValidCopyWins) {
+  struct Case { uint8_t gen0, gen1; int32_t expect_kp; uint8_t expect_copy; };
+  for (const Case c : {Case{1, 2, 2000, 1}, Case{3, 2, 1000, 0}, Case{255, 0, 2000, 1}, Case{0, 255, 1000, 0}}) {
+    g_eeprom.assign(1024, 0xFF);
+    put(0, encode(with_kp(1000), c.gen0));
+    put(1, encode(with_kp(2000), c.gen1));
+    lm::Settings out = lm::default_settings();
+    lm::RecordSlot where;
+    ASSERT_EQ(lm::record_load(&read_eeprom, &out, &where), lm::LoadResult::Ok);
+    EXPECT_EQ(out.config.kp_milli, c.expect_kp) << int(c.gen0) << "/" << int(c.gen1);
+    EXPECT_EQ(where.copy, c.expect_copy);
+    EXPECT_EQ(where.other, lm::LoadResult::Ok);
+    EXPECT_EQ(lm::record_next_copy(where), 1 - c.expect_copy);
+    EXPECT_EQ(lm::record_next_generation(where), static_cast<uint8_t>((c.expect_copy ? c.gen1 : c.gen0) + 1));
+  }
+}
+
+// A save cut short (reset, power) leaves the newer copy half written: the
+// older one is loaded, and the damage is reported.
+TEST(RecordLoad, AnInterruptedSaveKeepsTheCopyBefore) {
+  const std::vector<uint8_t> old_record = encode(with_kp(1000), 4), new_record = encode(with_kp(2000), 5);
+  for (size_t written = 1; written < new_record.size(); ++written) {
+    g_eeprom.assign(1024, 0xFF);
+    put(0, old_record);
+    const std::vector<uint8_t> before = encode(with_kp(500), 3);  // what copy 1 held before
+    put(1, before);
+    std::copy(new_record.begin(), new_record.begin() + static_cast<long>(written),
+              g_eeprom.begin() + lm::record_address(1));
+    const bool copy1_changed = !std::equal(before.begin(), before.end(), g_eeprom.begin() + lm::record_address(1));
+    lm::Settings out = lm::default_settings();
+    lm::RecordSlot where;
+    ASSERT_EQ(lm::record_load(&read_eeprom, &out, &where), lm::LoadResult::Ok) << written;
+    EXPECT_EQ(out.config.kp_milli, 1000) << written << " bytes of the new copy written";
+    EXPECT_EQ(where.copy, 0);
+    // Until the new bytes differ from the old ones, copy 1 is still the older valid record.
+    EXPECT_EQ(where.other == lm::LoadResult::Ok, !copy1_changed) << written;
+  }
+}
+
+TEST(RecordLoad, NeitherCopyValidReportsTheFailureNotEmpty) {
+  g_eeprom.assign(1024, 0xFF);
+  std::vector<uint8_t> bad = encode(with_kp(1000), 1);
+  bad[lm::kRecordHeader + 2] ^= 0x10;
+  put(1, bad);
+  lm::Settings out = with_kp(42);
+  lm::RecordSlot where;
+  EXPECT_EQ(lm::record_load(&read_eeprom, &out, &where), lm::LoadResult::BadCrc);
+  EXPECT_EQ(out.config.kp_milli, 42);
+  EXPECT_EQ(lm::record_next_copy(where), 0);
 }
 
 // Guards the record layout: changing the parameter table without bumping
@@ -123,7 +204,7 @@ TEST(Record, LayoutPinnedToVersion) {
   }
   uint16_t crc = 0xFFFF;
   for (char c : names) crc = lm::crc16_ccitt(crc, static_cast<uint8_t>(c));
-  EXPECT_EQ(lm::kRecordVersion, 2);
+  EXPECT_EQ(lm::kRecordVersion, 3);
   EXPECT_EQ(crc, kLayoutCrc) << "parameter table changed: bump kRecordVersion and update kLayoutCrc";
 }
 

@@ -176,6 +176,20 @@ TEST_F(FirmwareTest, CorruptedEepromFallsBackToDefaultsWithAMessage) {
   EXPECT_EQ(board.command("get base_pwm"), "OK base_pwm=150");
 }
 
+// The reset button (or a flat battery) 100 ms into a save, with ~30 of its
+// 83 bytes written: the settings saved before survive.
+TEST_F(FirmwareTest, AResetDuringSaveKeepsTheSettingsSavedBefore) {
+  board.command("set base_pwm 111");
+  ASSERT_EQ(board.command("save").rfind("OK saved", 0), 0u);
+  board.command("set base_pwm 122");
+  board.uart.send("save");
+  board.run_ms(100);
+  const size_t from = board.uart.lines().size();
+  board.mcu.external_reset();
+  ASSERT_TRUE(board.wait_for("# eeprom: ok, settings loaded; other copy bad-crc", 500, from));
+  EXPECT_EQ(board.command("get base_pwm"), "OK base_pwm=111");
+}
+
 TEST_F(FirmwareTest, HangEndsInWatchdogResetWithMotorsOff) {
   board.ir.set_mv(kEdgeMv, kWhiteMv);
   board.command("go");
