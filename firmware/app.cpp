@@ -499,13 +499,15 @@ MotorCommand App::tick(uint32_t now_ms, const uint16_t* left, const uint16_t* ri
   }
 
   const PilotOutputs out = pilot_.tick(PilotInputs{left, right, n, echoes, n_echoes});
+  board::motors_write(out.command);  // first: a reply or row below may wait for the UART
   if (out.gave_up) note(LM_F("# lost: line not found within search_ms, stopped"));
   if (streaming_) {
     char buf[112];
     Text t(buf, sizeof buf);
     telemetry_row(t, now_ms, n ? left[n - 1] : 0, n ? right[n - 1] : 0, out, echoes, n_echoes);
     // A row that can never fit the ring (several 5-digit echoes in one tick)
-    // is written in pieces, delaying this tick by ~10 ms, rather than never.
+    // is written in pieces, ending this tick ~10 ms later (the motors are
+    // already written), rather than never.
     const bool sent = t.size() > board::kSerialWriteMax ? board::serial_write_wait(t.c_str(), t.size())
                                                         : board::serial_write(t.c_str(), t.size());
     if (t.overflowed() || !sent) ++drops_;

@@ -4,6 +4,7 @@
 #pragma once
 #include <stdint.h>
 
+#include "core/motor_command.h"
 #include "text.h"
 
 namespace board {
@@ -18,6 +19,9 @@ void eeprom_read(uint16_t addr, uint8_t* dst, uint16_t n);
 bool eeprom_write(uint16_t addr, uint16_t n, uint8_t (*next_byte)(uint16_t));  // background
 bool eeprom_busy();
 void apply_periods(uint16_t tick_ms, uint16_t ping_ms);
+// The tick's motor command, written as soon as it is known: before the tick
+// prints anything, so a full serial buffer never delays the motors.
+void motors_write(const lm::MotorCommand& c);
 void append_status(lm::Text& out);                    // reset cause, stack, timing, overruns
 
 }  // namespace board

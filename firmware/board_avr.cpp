@@ -2,6 +2,7 @@
 #include "board.h"
 
 #include "hal/eeprom.h"
+#include "hal/motors.h"
 #include "hal/progmem.h"
 #include "hal/system.h"
 #include "hal/tick.h"
@@ -36,6 +37,8 @@ bool eeprom_write(uint16_t addr, uint16_t n, uint8_t (*next_byte)(uint16_t)) {
   return hal::eeprom_write_async(addr, n, next_byte);
 }
 bool eeprom_busy() { return hal::eeprom_busy(); }
+
+void motors_write(const lm::MotorCommand& c) { hal::motors_set(c.left_pwm, c.right_pwm, c.brake); }
 
 void apply_periods(uint16_t tick_ms, uint16_t ping_ms) {
   hal::tick_set_period(tick_ms);

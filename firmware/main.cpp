@@ -50,9 +50,8 @@ void control_tick() {
   lm::EchoSample echoes[hal::kEchoPerTick];
   for (uint8_t i = 0; i < n_echo; ++i) echoes[i] = {to_core(raw[i].status), raw[i].width_us};
 
-  const lm::MotorCommand cmd = app.tick(hal::millis(), hal::adc_samples(0), hal::adc_samples(1),
-                                        app.samples_per_tick(), echoes, n_echo);
-  hal::motors_set(cmd.left_pwm, cmd.right_pwm, cmd.brake);
+  // Writes the motors (board::motors_write) before it prints telemetry.
+  app.tick(hal::millis(), hal::adc_samples(0), hal::adc_samples(1), app.samples_per_tick(), echoes, n_echo);
   hal::busy_led(false);
   lm::work_meter.record(hal::micros() - start_us);
 }

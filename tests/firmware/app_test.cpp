@@ -346,6 +346,21 @@ TEST_F(AppTest, RowLongerThanTheRingIsStillSent) {
   EXPECT_EQ(app.telemetry_drops(), 0);
 }
 
+// The motors get the tick's command before the tick prints anything (a row
+// that has to wait for the UART would otherwise hold them back).
+TEST_F(AppTest, MotorsAreWrittenBeforeTheTelemetryRow) {
+  boot();
+  cmd("go");
+  cmd("stream on");
+  fake.tx.clear();
+  const int writes = fake.motor_writes;
+  const lm::MotorCommand c = tick(400, 150);
+  EXPECT_EQ(fake.motor_writes, writes + 1);
+  EXPECT_EQ(fake.motors, c);
+  EXPECT_EQ(fake.tx_at_motors, 0u);
+  EXPECT_FALSE(fake.tx.empty()) << "the row came after";
+}
+
 TEST_F(AppTest, ResetAndHangRequests) {
   boot();
   EXPECT_EQ(cmd("reset"), "OK reset\n");

@@ -67,6 +67,12 @@ void apply_periods(uint16_t tick_ms, uint16_t ping_ms) {
   fake.ping_ms = ping_ms;
 }
 
+void motors_write(const lm::MotorCommand& c) {
+  fake.motors = c;
+  ++fake.motor_writes;
+  fake.tx_at_motors = fake.tx.size();
+}
+
 void append_status(lm::Text& t) { t.put(" board=fake"); }
 
 }  // namespace board

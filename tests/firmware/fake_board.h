@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/motor_command.h"
+
 struct FakeBoard {
   std::string tx;                      // everything the firmware wrote
   uint8_t room = 127;                  // what serial_room() reports
@@ -14,6 +16,9 @@ struct FakeBoard {
   uint8_t (*source)(uint16_t) = nullptr;
   uint16_t tick_ms = 0, ping_ms = 0;
   int eeprom_writes = 0;
+  lm::MotorCommand motors{};           // the last motors_write
+  int motor_writes = 0;
+  size_t tx_at_motors = 0;             // tx.size() when it came
 
   void finish_eeprom();                // completes a pending background write
   void cut_eeprom(uint16_t bytes);     // writes that many bytes of it, then power is lost
