@@ -35,8 +35,11 @@ run_one() {  # variant-index track seed
   local args=()
   if [ "$name" = paper ]; then args=(--config paper)
   elif [ -n "$cmds" ]; then IFS=';' read -ra list <<<"$cmds"; for c in "${list[@]}"; do args+=(--set "$c"); done; fi
-  "$LMSIM" run --track "$track" --seed "$seed" --randomize --quiet --json --max-time-s 180 "${args[@]}" |
-    python3 -c 'import json,sys; d=json.load(sys.stdin); e=d["tracking_error_cm"]; print(sys.argv[1], sys.argv[2], int(bool(d["completed"])), e["mean"], e["max"], d.get("collisions",0))' "$name" "$track"
+  # One echo per run: a single write, so lines of parallel runs never interleave.
+  local line
+  line=$("$LMSIM" run --track "$track" --seed "$seed" --randomize --quiet --json --max-time-s 180 "${args[@]}" |
+    python3 -c 'import json,sys; d=json.load(sys.stdin); e=d["tracking_error_cm"]; print(sys.argv[1], sys.argv[2], int(bool(d["completed"])), e["mean"], e["max"], d.get("collisions",0))' "$name" "$track")
+  echo "$line"
 }
 export -f run_one; export LMSIM; export VARIANTS_STR=$(printf '%s\n' "${VARIANTS[@]}")
 
