@@ -79,7 +79,7 @@ class SurfaceAccumulator {
 class Calibrator {
  public:
   void reset();
-  void reset_black();  // a new black measurement after a failed one
+  void reset_black();  // a fresh black measurement after a failed one
   void add_white(uint16_t left, uint16_t right);
   void add_black(uint16_t left, uint16_t right);
   uint8_t white_count() const { return white_[0].count(); }

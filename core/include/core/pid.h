@@ -46,7 +46,7 @@ class Pid {
   void configure(const PidGains& gains, uint16_t dt_ms, int32_t integral_limit_milli,
                  int16_t output_limit_pwm, bool conditional_integration);
   // New gains without an output bump from the integral: the stored I term is
-  // kept, re-clamped to the new Ki * limit (Ki = 0 therefore drops it).
+  // kept, re-clamped to the changed Ki * limit (Ki = 0 therefore drops it).
   void set_gains(const PidGains& gains);
   // Zero the integral and take e as the previous error (no derivative kick).
   void reset(int16_t error_permille);

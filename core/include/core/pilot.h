@@ -2,7 +2,7 @@
 // whole of the core in the order the firmware runs it.
 //
 //   ADC burst -> 5-sample median per channel -> line estimate
-//   new echoes -> distance -> obstacle debounce
+//   fresh echoes -> distance -> obstacle debounce
 //   supervisor (ObstacleFsm) -> line controller (PID or on-off) when following
 //   -> motor command
 //
