@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "core/config.h"
 #include "core/ziegler_nichols.h"
@@ -25,7 +26,8 @@ std::string number(double v) {
   return s;
 }
 
-std::string kp_group(const TuneOptions& o, double kp) { return "tune/" + o.config.label + "/kp" + number(kp); }
+// tune/<config>/<variant>: kp<Kp> for the sweep, the gain set's name for the check on the course.
+std::string group_name(const TuneOptions& o, const std::string& variant) { return "tune/" + o.config.label + "/" + variant; }
 
 // The firmware's ranges (firmware/params.cpp): kp, ki 0..1000, kd 0..100.
 double clamp_gain(double v, double hi) { return std::min(std::max(v, 0.0), hi); }
@@ -41,29 +43,45 @@ TuneOptions default_tune_options(bool quick) {
   return o;
 }
 
+namespace {
+
+// A trial of the tune configuration with the PID at the tune's base PWM.
+TrialSpec tune_spec(const TuneOptions& o, const std::string& track_json, std::vector<std::string> commands) {
+  TrialSpec s;
+  s.elf = o.elf;
+  s.config = o.config.path;
+  s.controller = "pid";
+  s.base_pwm = o.base_pwm;
+  s.track_json = track_json;
+  s.commands = std::move(commands);
+  return s;
+}
+
+// n robots (seeds trial_seed(base_seed, 0..n-1)) running spec, as group tune/<config>/<variant>.
+Group tune_group(const TuneOptions& o, const std::string& variant, const TrialSpec& spec, int n) {
+  Group g;
+  g.experiment = "tune";
+  g.config = o.config.label;
+  g.variant = variant;
+  g.name = group_name(o, variant);
+  for (int i = 0; i < n; ++i) {
+    TrialSpec s = spec;
+    s.seed = trial_seed(o.base_seed, static_cast<size_t>(i));
+    g.trials.push_back(s);
+  }
+  return g;
+}
+
+}  // namespace
+
 Plan tune_sweep_plan(const TuneOptions& o) {
   Plan plan;
   for (double kp : o.kp_grid) {
-    Group g;
-    g.name = kp_group(o, kp);
-    g.experiment = "tune";
-    g.config = o.config.label;
-    g.variant = "kp" + number(kp);
-    for (int i = 0; i < o.seeds; ++i) {
-      TrialSpec s;
-      s.elf = o.elf;
-      s.config = o.config.path;
-      s.controller = "pid";
-      s.base_pwm = o.base_pwm;
-      s.track_json = long_straight_track_json(o.straight_cm);
-      s.commands = {"set ki 0", "set kd 0", "set kp " + number(kp)};
-      s.seed = trial_seed(o.base_seed, static_cast<size_t>(i));
-      s.start_lateral_cm = o.start_offset_cm;
-      s.oscillation_skip_s = o.skip_s;
-      s.max_time_s = 3.0 * o.straight_cm / 100 / 0.3 + 10;
-      g.trials.push_back(s);
-    }
-    plan.groups.push_back(g);
+    TrialSpec s = tune_spec(o, long_straight_track_json(o.straight_cm), {"set ki 0", "set kd 0", "set kp " + number(kp)});
+    s.start_lateral_cm = o.start_offset_cm;
+    s.oscillation_skip_s = o.skip_s;
+    s.max_time_s = 3.0 * o.straight_cm / 100 / 0.3 + 10;
+    plan.groups.push_back(tune_group(o, "kp" + number(kp), s, o.seeds));
   }
   return plan;
 }
@@ -151,25 +169,11 @@ std::vector<GainSet> gain_sets(const TuneFinding& f) {
 Plan tune_verify_plan(const TuneOptions& o, const std::vector<GainSet>& sets) {
   Plan plan;
   for (const GainSet& gs : sets) {
-    Group g;
-    g.experiment = "tune";
-    g.config = o.config.label;
-    g.variant = gs.name;
-    g.name = "tune/" + o.config.label + "/" + gs.name;
-    for (int i = 0; i < o.verify_n; ++i) {
-      TrialSpec s;
-      s.elf = o.elf;
-      s.config = o.config.path;
-      s.controller = "pid";
-      s.base_pwm = o.base_pwm;
-      s.track_json = course_track_json();
-      s.commands = {"set kp " + number(gs.kp), "set ki " + number(gs.ki), "set kd " + number(gs.kd)};
-      s.seed = trial_seed(o.base_seed, static_cast<size_t>(i));
-      s.straight_from_cm = kCourseStraightFromCm;
-      s.straight_to_cm = kCourseStraightToCm;
-      g.trials.push_back(s);
-    }
-    plan.groups.push_back(g);
+    TrialSpec s = tune_spec(o, course_track_json(),
+                            {"set kp " + number(gs.kp), "set ki " + number(gs.ki), "set kd " + number(gs.kd)});
+    s.straight_from_cm = kCourseStraightFromCm;
+    s.straight_to_cm = kCourseStraightToCm;
+    plan.groups.push_back(tune_group(o, gs.name, s, o.verify_n));
   }
   return plan;
 }
@@ -183,7 +187,7 @@ json tune_json(const TuneOptions& o, const TuneFinding& f, const std::vector<Gai
   json gains = json::array();
   for (const GainSet& g : sets) {
     json row = {{"name", g.name}, {"kp", g.kp}, {"ki", g.ki}, {"kd", g.kd}, {"source", g.source}};
-    if (const Group* grp = verify.find("tune/" + o.config.label + "/" + g.name)) {
+    if (const Group* grp = verify.find(group_name(o, g.name))) {
       const auto it = res.find(grp->name);
       if (it != res.end()) row["course"] = analyze_tracking(it->second, {})["pid"];
     }
