@@ -136,7 +136,9 @@ void App::poll() {
     t.put_flash(LM_F("OK saved ")).put_u32(record_size()).put_flash(LM_F(" B crc=")).put_hex16(encoder_.crc());
     send(t);
   }
-  if (line_kind_ != LineReader::Result::None && board::serial_room() >= kRunRoom) {
+  // A listing in progress goes out whole first: a reply between its lines
+  // would break a log's parameter block (a command waits <= ~0.15 s).
+  if (line_kind_ != LineReader::Result::None && job_ == Job::None && board::serial_room() >= kRunRoom) {
     run_line();
     line_kind_ = LineReader::Result::None;
   }

@@ -317,6 +317,29 @@ TEST_F(AppTest, StreamDumpsParamsThenHeaderThenRows) {
   EXPECT_EQ(fake.tx, "");
 }
 
+// A command that comes while the UART is still sending the `stream on`
+// dump is answered after the dump and its header, not between its lines.
+TEST_F(AppTest, CommandDuringTheStreamDumpIsAnsweredAfterIt) {
+  boot();
+  fake.fill = true;
+  for (char c : std::string("stream on\n")) app.on_byte(static_cast<uint8_t>(c));
+  app.poll();  // the reply and the first few parameters fill the ring
+  ASSERT_EQ(fake.tx.find("t_ms,"), std::string::npos) << "the dump must still be under way";
+  for (char c : std::string("get kp\n")) app.on_byte(static_cast<uint8_t>(c));
+  for (int i = 0; i < 60; ++i) {
+    fake.room = 127;  // the UART drains between polls
+    app.poll();
+  }
+  const size_t header = fake.tx.find("\nt_ms,");
+  const size_t answer = fake.tx.find("\nOK kp=" + kp_text() + "\n");
+  ASSERT_NE(header, std::string::npos);
+  ASSERT_NE(answer, std::string::npos) << fake.tx;
+  EXPECT_GT(answer, header);
+  const auto lines = fake.lines();
+  ASSERT_EQ(lines.size(), 1u + lm::param_count() + 1u + 1u);
+  for (size_t i = 1; i <= lm::param_count(); ++i) EXPECT_EQ(lines[i].rfind("# ", 0), 0u) << lines[i];
+}
+
 TEST_F(AppTest, TelemetryDroppedNotBlockedWhenTxFull) {
   boot();
   cmd("stream on");

@@ -37,11 +37,13 @@ uint8_t serial_room() { return fake.room; }
 bool serial_write(const char* s, uint8_t n) {
   if (n > fake.room) return false;
   fake.tx.append(s, n);
+  if (fake.fill) fake.room = static_cast<uint8_t>(fake.room - n);
   return true;
 }
 
 bool serial_write_wait(const char* s, uint8_t n) {  // the UART always drains on the host
   fake.tx.append(s, n);
+  if (fake.fill) fake.room = n > fake.room ? 0 : static_cast<uint8_t>(fake.room - n);
   return true;
 }
 

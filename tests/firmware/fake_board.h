@@ -10,6 +10,7 @@
 struct FakeBoard {
   std::string tx;                      // everything the firmware wrote
   uint8_t room = 127;                  // what serial_room() reports
+  bool fill = false;                   // true: writes use up room (nothing drains until a test adds room)
   std::vector<uint8_t> eeprom = std::vector<uint8_t>(1024, 0xFF);
   bool eeprom_async = false;           // true: writes wait for finish_eeprom()
   uint16_t write_addr = 0, write_left = 0, write_index = 0;
