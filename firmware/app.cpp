@@ -392,10 +392,12 @@ void App::finish_cal_white() {
 }
 
 void App::finish_cal_black() {
+  const bool then_save = cal_phase_ == CalPhase::BlackThenSave;
   cal_phase_ = CalPhase::Idle;
   const CalLimits limits;
   Calibration result = settings_.cal;
   const CalCheck check = calibrator_.verify(limits, &result);
+  show_cal_result(check.status == CalStatus::Ok);
   char buf[kReplyMax];
   Text t(buf, sizeof buf);
   if (check.status == CalStatus::Ok) {
@@ -406,8 +408,10 @@ void App::finish_cal_black() {
     put_sensor_cal(t, result.left);
     t.put_flash(LM_F(" r="));
     put_sensor_cal(t, result.right);
-    t.put_flash(LM_F(" (save to keep)"));
-    return send(t);
+    t.put_flash(then_save ? LM_F(" (saving)") : LM_F(" (save to keep)"));
+    send(t);
+    if (then_save) cmd_save();
+    return;
   }
   const uint8_t s = check.sensor;
   const bool white = check.surface == Surface::White;
@@ -485,19 +489,71 @@ void App::cmd_stream(const char* arg) {
   usage(kCmdStream);
 }
 
+// ---------------------------------------------------------------- button
+
+void App::button(bool down) {
+  if (!down) {
+    const uint8_t held = button_ticks_;
+    button_ticks_ = 0;
+    if (held >= kButtonPressTicks && held != kButtonUsed) button_released(held);
+    return;
+  }
+  if (button_ticks_ < kButtonUsed - 1) ++button_ticks_;
+  if (button_ticks_ == kButtonPressTicks && pilot_.running()) {  // stop at once, not on release
+    pilot_.stop();
+    button_ticks_ = kButtonUsed;
+    note(LM_F("# button: stop"));
+  }
+}
+
+void App::button_released(uint8_t held_ticks) {
+  const uint16_t tick = settings_.config.tick_ms;
+  uint16_t long_ticks = static_cast<uint16_t>((1000 + tick - 1) / tick);  // 1 s
+  if (long_ticks <= kButtonPressTicks) long_ticks = kButtonPressTicks + 1;
+  if (saving_ || cal_phase_ != CalPhase::Idle) return note(LM_F("# button: busy, ignored"));
+  if (held_ticks >= long_ticks) {
+    pilot_.start();
+    return note(LM_F("# button: go"));
+  }
+  const uint8_t need = CalLimits{}.samples;
+  if (calibrator_.white_count() >= need && calibrator_.black_count() < need) {
+    calibrator_.reset_black();
+    cal_phase_ = CalPhase::BlackThenSave;
+    return note(LM_F("# button: cal black"));
+  }
+  calibrator_.reset();
+  cal_phase_ = CalPhase::White;
+  note(LM_F("# button: cal white"));
+}
+
+void App::show_cal_result(bool verified) {
+  uint16_t ticks = static_cast<uint16_t>(2000 / settings_.config.tick_ms);  // 2 s
+  if (ticks > 0x7F) ticks = 0x7F;
+  if (ticks == 0) ticks = 1;
+  led_ = static_cast<uint8_t>(ticks | (verified ? 0 : kLedBlink));
+}
+
+bool App::led_on() const {
+  if (cal_phase_ != CalPhase::Idle) return true;
+  if ((led_ & static_cast<uint8_t>(~kLedBlink)) == 0) return false;
+  return (led_ & kLedBlink) == 0 || (now_ms_ & 0x100) != 0;  // refused: ~2 Hz blink
+}
+
 // ---------------------------------------------------------------- tick
 
 MotorCommand App::tick(uint32_t now_ms, const uint16_t* left, const uint16_t* right, uint8_t n,
                        const EchoSample* echoes, uint8_t n_echoes) {
   now_ms_ = now_ms;
+  if (led_ & static_cast<uint8_t>(~kLedBlink)) --led_;  // keeps kLedBlink
   if (cal_phase_ != CalPhase::Idle) {
+    const bool white = cal_phase_ == CalPhase::White;
     for (uint8_t i = 0; i < n; ++i) {
-      if (cal_phase_ == CalPhase::White) calibrator_.add_white(left[i], right[i]);
+      if (white) calibrator_.add_white(left[i], right[i]);
       else calibrator_.add_black(left[i], right[i]);
     }
     const uint8_t need = CalLimits{}.samples;
-    if (cal_phase_ == CalPhase::White && calibrator_.white_count() >= need) finish_cal_white();
-    else if (cal_phase_ == CalPhase::Black && calibrator_.black_count() >= need) finish_cal_black();
+    if (white && calibrator_.white_count() >= need) finish_cal_white();
+    else if (!white && calibrator_.black_count() >= need) finish_cal_black();
   }
 
   const PilotOutputs out = pilot_.tick(PilotInputs{left, right, n, echoes, n_echoes});

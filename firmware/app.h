@@ -41,6 +41,14 @@ class App {
   void poll();  // runs a pending command, continues listings, finishes a save
   MotorCommand tick(uint32_t now_ms, const uint16_t* left, const uint16_t* right, uint8_t n,
                     const EchoSample* echoes, uint8_t n_echoes);
+  // The push-button on D8, sampled once per tick before tick() (docs/serial.md,
+  // "Push-button"). Held for two ticks it counts as pressed. Running: a press
+  // stops. Stopped: a short press takes the next calibration step (white, then
+  // black, verified and saved), a press held for 1 s or more starts on release.
+  void button(bool down);
+  // The LED on D13: on while a calibration samples, then 2 s steady (verified)
+  // or blinking (refused). Outside that it only shows the tick's work.
+  bool led_on() const;
 
   uint8_t samples_per_tick() const { return settings_.config.samples_per_tick; }
   uint16_t tick_ms() const { return settings_.config.tick_ms; }
@@ -59,7 +67,10 @@ class App {
   static uint8_t next_record_byte(uint16_t index);
 
  private:
-  enum class CalPhase : uint8_t { Idle, White, Black };
+  enum class CalPhase : uint8_t { Idle, White, Black, BlackThenSave };  // the last: started by the button
+  static constexpr uint8_t kButtonPressTicks = 2;  // held this long it is a press, not a glitch
+  static constexpr uint8_t kButtonUsed = 0xFF;     // button_ticks_ once the press has acted (stop)
+  static constexpr uint8_t kLedBlink = 0x80;       // led_: the calibration was refused
   enum class Job : uint8_t { None, Params, StreamDump };
   enum class CalSource : uint8_t { Default, Eeprom, Measured, Manual };
 
@@ -74,6 +85,8 @@ class App {
   void cmd_stream(const char* arg);
   void finish_cal_white();
   void finish_cal_black();
+  void button_released(uint8_t held_ticks);
+  void show_cal_result(bool verified);
   void apply_settings();
   void put_other_copy(Text& t) const;
   bool busy_reply();  // replies ERR busy and returns true when a save or calibration is under way
@@ -89,6 +102,8 @@ class App {
   Calibrator calibrator_{};
   CalPhase cal_phase_{};
   CalSource cal_source_{};
+  uint8_t button_ticks_{};  // ticks the button has been down, or kButtonUsed
+  uint8_t led_{};           // ticks left to show a calibration result, | kLedBlink if refused
 
   Job job_{};
   uint8_t job_index_{};

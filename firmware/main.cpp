@@ -5,6 +5,7 @@
 
 #include "app.h"
 #include "hal/adc.h"
+#include "hal/button.h"
 #include "hal/motors.h"
 #include "hal/system.h"
 #include "hal/tick.h"
@@ -52,7 +53,9 @@ void control_tick() {
 
   // Writes the motors (board::motors_write) before it prints telemetry.
   app.tick(hal::millis(), hal::adc_samples(0), hal::adc_samples(1), app.samples_per_tick(), echoes, n_echo);
-  hal::busy_led(false);
+  // After the tick, so its notes never delay the motors; a press acts on the next tick.
+  app.button(hal::button_down());
+  hal::busy_led(app.led_on());  // off (the tick's work is done) unless it shows a calibration
   lm::work_meter.record(hal::micros() - start_us);
 }
 
@@ -61,6 +64,7 @@ void control_tick() {
 int main() {
   hal::motors_init();  // bridges off before anything else
   hal::busy_led_init();
+  hal::button_init();
   hal::timebase_init();
   hal::uart_init();
   hal::adc_init();

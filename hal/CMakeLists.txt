@@ -1,6 +1,7 @@
 # hal: register-level drivers for the ATmega328P (AVR build only).
 add_library(lm_hal STATIC
   src/adc.cpp
+  src/button.cpp
   src/eeprom.cpp
   src/motors.cpp
   src/system.cpp

@@ -5,7 +5,7 @@
 namespace lmsim {
 
 Board::Board(const std::string& elf_path, Hcsr04::ResponseFn sonar_fn)
-    : mcu(elf_path), ir(mcu), sonar(mcu, std::move(sonar_fn)), bridge(mcu), uart(mcu), busy(mcu) {
+    : mcu(elf_path), ir(mcu), sonar(mcu, std::move(sonar_fn)), bridge(mcu), uart(mcu), busy(mcu), button(mcu) {
   ir.set_mv(700, 700);
   uart.on_line([this](const SerialLine& l) {
     TelemetryRow r;

@@ -8,6 +8,11 @@
 #include "sim/board.h"
 #include "sim/parts/ir_sensors.h"
 
+extern "C" {
+#include <avr_ioport.h>
+#include <sim_avr.h>
+}
+
 namespace {
 
 constexpr uint16_t kWhiteMv = 700;   // ~143 counts, the default calibration's white is 150
@@ -162,6 +167,54 @@ TEST_F(FirmwareTest, CalibrationOverSerialSurvivesAReset) {
   ASSERT_TRUE(board.wait_for("# eeprom: ok, settings loaded", 500, from));
   EXPECT_EQ(board.uart.find("# LineMaster 0.1.0 reset=EXTRF", from).size(), 1u);
   EXPECT_EQ(board.command("cal"), "OK cal l=122/818/470 r=132/777/454 src=eeprom");
+}
+
+// No serial line at all: the push-button on D8 calibrates and saves, the
+// LED on D13 says it worked, and a long press starts.
+TEST_F(FirmwareTest, ButtonCalibratesSavesAndStarts) {
+  auto press_ms = [this](double ms) {
+    board.button.set_down(true);
+    board.run_ms(ms);
+    board.button.set_down(false);
+    board.run_ms(60);
+  };
+  auto led = [this] {
+    avr_ioport_state_t st{};
+    avr_ioctl(board.mcu.avr(), AVR_IOCTL_IOPORT_GETSTATE('B'), &st);
+    return ((st.port >> 5) & 1) != 0;
+  };
+  board.run_ms(500);
+  EXPECT_TRUE(board.uart.find("# button").empty()) << "a released button does nothing";
+  board.ir.set_mv(600, 650);
+  size_t from = board.uart.lines().size();
+  press_ms(200);
+  ASSERT_TRUE(board.wait_for("OK cal white l=122 sd=0.0 r=132 sd=0.0", 1000, from));
+  EXPECT_EQ(board.uart.find("# button: cal white", from).size(), 1u);
+  board.ir.set_mv(4000, 3800);
+  from = board.uart.lines().size();
+  press_ms(200);
+  ASSERT_TRUE(board.wait_for("OK cal verified l=122/818/470 r=132/777/454 (saving)", 1000, from));
+  board.run_ms(100);
+  EXPECT_TRUE(led()) << "steady after a verified calibration";
+  ASSERT_TRUE(board.wait_for("OK saved", 1000, from));
+  board.run_ms(2500);
+  EXPECT_FALSE(led());
+
+  from = board.uart.lines().size();
+  board.mcu.external_reset();
+  ASSERT_TRUE(board.wait_for("# eeprom: ok, settings loaded", 500, from));
+  EXPECT_EQ(board.command("cal"), "OK cal l=122/818/470 r=132/777/454 src=eeprom");
+
+  board.ir.set_mv(kEdgeMv, kWhiteMv);
+  press_ms(1200);
+  EXPECT_EQ(board.uart.find("# button: go", from).size(), 1u);
+  board.run_ms(200);
+  EXPECT_GT(board.bridge.command().left + board.bridge.command().right, 0) << "running";
+  board.button.set_down(true);
+  board.run_ms(150);
+  EXPECT_EQ(board.uart.find("# button: stop", from).size(), 1u);
+  EXPECT_EQ(board.bridge.command().left, 0);
+  EXPECT_EQ(board.bridge.command().right, 0);
 }
 
 TEST_F(FirmwareTest, CorruptedEepromFallsBackToDefaultsWithAMessage) {

@@ -9,7 +9,8 @@
 // stack never reached.
 //
 // The busy LED is high while the main loop works on a tick, so a scope (or the
-// simulator) on D13 sees the work time per tick directly.
+// simulator) on D13 sees the work time per tick directly. main.cpp also holds
+// it on for a calibration's result (App::led_on()); the work time is then hidden.
 //
 //   uint8_t why = hal::reset_flags();   // MCUSR bits: PORF EXTRF BORF WDRF
 //   hal::watchdog_enable_250ms();

@@ -1,6 +1,6 @@
 // The simulated LineMaster board: the MCU with every part wired as on the
 // robot (IR sensors on A0/A1, HC-SR04 on D2/D3, L298N on D4-D7/D9/D10, USB
-// serial, busy LED on D13), plus helpers to talk to the firmware.
+// serial, busy LED on D13, push-button on D8), plus helpers to talk to the firmware.
 //
 //   lmsim::Board b(elf);
 //   b.boot();
@@ -17,6 +17,7 @@
 
 #include "sim/mcu.h"
 #include "sim/parts/busy_pin.h"
+#include "sim/parts/button.h"
 #include "sim/parts/hcsr04.h"
 #include "sim/parts/ir_sensors.h"
 #include "sim/parts/l298n.h"
@@ -59,6 +60,7 @@ class Board {
   L298n bridge;
   UartLink uart;
   BusyPin busy;
+  Button button;
 
  private:
   std::vector<TimedRow> rows_;
