@@ -1,6 +1,7 @@
 #include "sim/twin/report.h"
 
 #include <sys/stat.h>
+#include <sys/wait.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -61,9 +62,9 @@ nlohmann::json twin_json(const TwinResult& r) {
 
 void print_twin_table(std::ostream& out, const TwinResult& r) {
   char b[256];
-  auto row = [&](const char* k, const std::string& v) {
-    std::snprintf(b, sizeof b, "  %-34s %s\n", k, v.c_str());
-    out << b;
+  auto row = [&](const char* k, const std::string& v) {  // no buffer: an end reason may be long
+    std::snprintf(b, sizeof b, "  %-34s ", k);
+    out << b << v << '\n';
   };
   auto f = [&](const char* fmt, double x, double y = 0, double z = 0, double w = 0) {
     std::snprintf(b, sizeof b, fmt, x, y, z, w);
@@ -104,8 +105,9 @@ std::string plot_python() {
 
 bool run_plot_script(const std::string& script, const std::string& args) {
   const std::string cmd = plot_python() + " '" + std::string(LM_SOURCE_DIR) + "/sim/plot/" + script + "' " + args;
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
+  const int status = std::system(cmd.c_str());
+  if (status != 0) {
+    const int rc = status > 0 && WIFEXITED(status) ? WEXITSTATUS(status) : status;
     std::cerr << "lmsim: warning: pictures not drawn (" << cmd << " exited " << rc
               << "); python3-matplotlib is installed by toolchain/install-deps.sh\n";
     return false;

@@ -13,6 +13,9 @@ namespace {
   throw SimError(source + ": " + path + ": expected " + expected + ", got " + format_number(got));
 }
 
+// What a length or radius must be; inf is > 0 too, so say "finite" when it is the problem.
+std::string positive(double got) { return std::isfinite(got) ? "a number > 0" : "a finite number > 0"; }
+
 std::string index_path(const char* array, size_t i, const char* key) {
   return std::string(array) + "[" + std::to_string(i) + "]." + key;
 }
@@ -48,11 +51,11 @@ void validate(const TrackSpec& spec, const std::string& source) {
     const SegmentSpec& s = spec.segments[i];
     if (s.kind == SegmentSpec::Kind::Straight) {
       if (!(s.length_cm > 0 && std::isfinite(s.length_cm)))
-        fail(source, index_path("segments", i, "length_cm"), "a number > 0", s.length_cm);
+        fail(source, index_path("segments", i, "length_cm"), positive(s.length_cm), s.length_cm);
       continue;
     }
     const std::string radius = index_path("segments", i, "radius_cm");
-    if (!(s.radius_cm > 0 && std::isfinite(s.radius_cm))) fail(source, radius, "a number > 0", s.radius_cm);
+    if (!(s.radius_cm > 0 && std::isfinite(s.radius_cm))) fail(source, radius, positive(s.radius_cm), s.radius_cm);
     // Tighter than half the tape, the inner edge of the tape folds over itself.
     if (s.radius_cm < w / 2)
       fail(source, radius, "a number >= " + format_number(w / 2) + " (half of line_width_cm)", s.radius_cm);

@@ -7,7 +7,7 @@
 //   TrackSegment arc = TrackSegment::place(SegmentSpec::arc(25, 90), Pose{0, 0, 0}, 0);
 //   Pose end = arc.end();                                   // (25, 25) facing +y
 //   TrackSegment::Nearest n = arc.nearest({25, 0}, 0, arc.length_cm);
-//   // n.lateral_cm > 0: (25, 0) lies left of the arc (inside the left turn)
+//   // n.lateral_cm = 25 - 25*sqrt(2) = -10.4: (25, 0) lies right of the arc (outside the left turn)
 #pragma once
 #include "sim/world/geometry.h"
 #include "sim/world/track_spec.h"
