@@ -12,3 +12,10 @@ if(LM_PYTHON3)
   set_tests_properties(lmsim_experiment_all_quick PROPERTIES ENVIRONMENT "LMSIM_ELF=${LM_FIRMWARE_ELF}" TIMEOUT 900
                        RUN_SERIAL TRUE)
 endif()
+
+# A single experiment or configuration with --out writes a report of what it
+# has (the report once assumed Table IV with both paper and tuned was there).
+add_test(NAME lmsim_experiment_partial_report
+         COMMAND lmsim experiment obstacle --config paper --quick --out ${CMAKE_CURRENT_BINARY_DIR}/partial/obstacle_paper)
+set_tests_properties(lmsim_experiment_partial_report PROPERTIES ENVIRONMENT "LMSIM_ELF=${LM_FIRMWARE_ELF}" TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "wrote .*obstacle_paper\\.md")

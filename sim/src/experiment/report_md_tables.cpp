@@ -33,7 +33,18 @@ double num(const json& j, std::initializer_list<const char*> path, double fallba
 std::string pct(double v, int decimals = 0) { return fixed(v, decimals) + " %"; }
 
 std::string frac(const json& g) {
+  if (!g.is_object()) return "-";  // a configuration or experiment that did not run
   return std::to_string(g.value("completed", 0)) + "/" + std::to_string(g.value("trials", 0));
+}
+
+// The row of a per-PWM or per-distance array whose `key` is `value` (twin rows
+// are matched to the paper's by value, not by position), or null.
+const json& row_with(const json& rows, const char* key, double value) {
+  static const json null;
+  if (rows.is_array())
+    for (const json& row : rows)
+      if (row.contains(key) && row[key].is_number() && row[key].get<double>() == value) return row;
+  return null;
 }
 
 // The configurations a section has, "paper" and "tuned" first.
@@ -141,8 +152,10 @@ std::string error_trend(const json& rows) {
   bool steady = true;
   for (size_t i = 1; i < e.size(); ++i) steady = steady && e[i] >= e[i - 1];
   if (steady) return "The error grows with speed as in the paper (" + all + " cm)";
-  return "The error is higher at the top speeds than at PWM 100 but does not grow steadily as in the paper (" + all +
-         " cm at PWM 100 / 125 / 150 / 175 / 200)";
+  const bool top_higher = e.size() >= 2 && e.back() > e.front();
+  return std::string(top_higher ? "The error is higher at the top speeds than at PWM 100 but does not grow steadily"
+                                : "The error does not grow with speed") +
+         " as in the paper (" + all + " cm at PWM 100 / 125 / 150 / 175 / 200)";
 }
 
 // "R15 right 135 deg at s = 13.2 m (4), a straight (2)": where a speed row's failed trials ended.
@@ -209,7 +222,10 @@ void summary(Doc& d, const json& r) {
     d << "- **Power** (tuned, paper track with its obstacle, the paper's currents): " << fixed(p["weighted_ma"].get<double>(), 0)
       << " mA, " << fixed(p["runtime_h"].get<double>(), 1) << " h (paper 412 mA, 5.2 h).\n";
   const json& tu = at(r, {"tune"});
-  if (tu.is_object() && tu.contains("found"))
+  if (tu.is_object() && tu.contains("found") && !tu.value("found", false))
+    d << "- **Ziegler-Nichols on the twin**: no Kp of the grid gave a sustained oscillation; the paper: K_u = 8.5, "
+         "T_u = 0.4 s.\n";
+  else if (tu.is_object() && tu.contains("found"))
     d << "- **Ziegler-Nichols on the twin**: the first sustained oscillation at Kp = " << fixed(tu["ku_first"].get<double>(), 1)
       << " (T = " << fixed(tu["tu_first_s"].get<double>(), 2) << " s), the loop's stability edge at Kp = "
       << fixed(tu["ku_edge"].get<double>(), 1) << " (T = " << fixed(tu["tu_edge_s"].get<double>(), 2)
@@ -267,7 +283,7 @@ void tracking_section(Doc& d, const json& r) {
     if (pid < onoff)
       d << "PID beats on-off by " << pct(num(v, {"improvement_mean_pct"}), 1) << " in the mean (p "
         << p_value(num(v, {"welch", "p_one_tailed"})) << ", d = " << fixed(num(v, {"cohens_d"}), 2)
-        << "), much less than the paper's 43 %. ";
+        << (num(v, {"improvement_mean_pct"}) < 43.3 ? "), less than the paper's 43 %. " : "), as much as the paper's 43 % or more. ");
     else
       d << "On-off is not worse than PID here (" << mean(v["onoff"]["error_cm"]) << " vs " << mean(v["pid"]["error_cm"])
         << " cm). ";
@@ -275,8 +291,16 @@ void tracking_section(Doc& d, const json& r) {
       << " cm against 2.08 cm): it is fed by the same calibrated, entry-aware line estimator, all five samples per tick and the "
          "same turn slow-down, so only the control law differs, and a +-60 PWM turn is a well-matched relay for a 2 cm line "
          "under 3 cm sensor spacing. The paper does not describe its on-off controller, so its 2.08 cm may include a cruder "
-         "one. The on-off error is also more consistent from robot to robot (SD " << field(v["onoff"]["error_cm"], "sd")
-      << " vs " << field(v["pid"]["error_cm"], "sd") << " cm), so the SD \"improvement\" is negative. Both complete the course ("
+         "one. ";
+    const double sd_pid = num(v, {"pid", "error_cm", "sd"}), sd_onoff = num(v, {"onoff", "error_cm", "sd"});
+    if (sd_onoff < sd_pid)
+      d << "The on-off error is also more consistent from robot to robot (SD " << field(v["onoff"]["error_cm"], "sd")
+        << " vs " << field(v["pid"]["error_cm"], "sd") << " cm), so the SD \"improvement\" is negative. ";
+    else
+      d << "The PID's error is also the more consistent from robot to robot (SD " << field(v["pid"]["error_cm"], "sd")
+        << " vs " << field(v["onoff"]["error_cm"], "sd") << " cm). ";
+    const auto all_done = [](const json& g) { return g.value("trials", 0) > 0 && g.value("completed", 0) == g.value("trials", 0); };
+    d << (all_done(v["pid"]) && all_done(v["onoff"]) ? "Both complete the course (" : "Completed: PID and on-off (")
       << frac(v["pid"]) << " and " << frac(v["onoff"]) << "); the worst single camera frame was "
       << fixed(num(v, {"pid", "worst_frame_cm"}), 1) << " cm (PID) and " << fixed(num(v, {"onoff", "worst_frame_cm"}), 1)
       << " cm (on-off), both in the 15 cm curves.\n\n";
@@ -326,6 +350,25 @@ void tracking_section(Doc& d, const json& r) {
   }
 }
 
+namespace {
+
+void speed_paper(Doc& d, const json& s) {
+  const json& p = at(s, {"paper"});
+  if (!p.is_array()) return;
+  int completed = 0, trials = 0;
+  for (const json& row : p) {
+    completed += row.value("completed", 0);
+    trials += row.value("trials", 0);
+  }
+  if (completed == 0)
+    d << "**`paper`.** No trial at any speed completed (" << trials << " trials); the robots spun in SEARCH after less "
+         "than a metre, so the error columns again only cover the first seconds.\n\n";
+  else
+    d << "**`paper`.** " << completed << " of " << trials << " trials over all speeds completed.\n\n";
+}
+
+}  // namespace
+
 void speed_section(Doc& d, const json& r) {
   const json& s = at(r, {"speed"});
   if (!s.is_object()) return;
@@ -339,8 +382,8 @@ void speed_section(Doc& d, const json& r) {
     d << "| " << p.pwm << " | paper | " << fixed(p.speed_m_s, 2) << " | - | " << fixed(p.mean_cm, 2) << " | "
       << fixed(p.sd_cm, 2) << " | " << fixed(p.max_cm, 1) << " | " << fixed(p.rmse_cm, 2) << " | (40 trials) |\n";
     for (const std::string& c : configs_of(s)) {
-      if (i >= s[c].size()) continue;
-      const json& row = s[c][i];
+      const json& row = row_with(s[c], "pwm", p.pwm);
+      if (!row.is_object()) continue;
       d << "| " << p.pwm << " | twin `" << c << "` | " << mean(row["straight_speed_m_s"]) << " | "
         << mean(row["course_speed_m_s"]) << " | " << mean(row["error_cm"]) << " | " << field(row["error_cm"], "sd") << " | "
         << field(row["error_cm"], "max") << " | " << fixed(row["rmse_pooled_cm"].get<double>(), 2) << " | " << frac(row)
@@ -356,9 +399,15 @@ void speed_section(Doc& d, const json& r) {
       << " m/s at PWM 100 / 150 / 200 against 0.25 / 0.40 / 0.55) because the motor model was fitted to that table; "
          "it falls short at the top because the turn slow-down and the PID's steering take speed even on the straight. "
          "Over the whole course the robot is slower (" << mean(t[2]["course_speed_m_s"]) << " m/s at PWM 150): it slows "
-         "down in every curve. " << error_trend(t) << ", and completion falls: " << frac(t[3]) << " at PWM 175 and " << frac(t[4])
-      << " at PWM 200. Where the failed trials lost the line for good: " << failure_places(t[3]) << " at PWM 175; "
-      << failure_places(t[4]) << " at PWM 200. At 0.45-0.55 m/s the 20 Hz loop sees the line move 2.2-2.8 cm between "
+         "down in every curve. " << error_trend(t);
+    const double c0 = num(t[0], {"completion"}, 0), c3 = num(t[3], {"completion"}, 0), c4 = num(t[4], {"completion"}, 0);
+    if (c3 >= 1 && c4 >= 1) {
+      d << ", and every trial completed at PWM 175 (" << frac(t[3]) << ") and 200 (" << frac(t[4]) << ").\n\n";
+      return speed_paper(d, s);
+    }
+    d << ", and completion " << (c3 < c0 || c4 < c0 ? "falls" : "is short of every trial") << ": " << frac(t[3])
+      << " at PWM 175 and " << frac(t[4]) << " at PWM 200. Where the failed trials lost the line for good: "
+      << failure_places(t[3]) << " at PWM 175; " << failure_places(t[4]) << " at PWM 200. At 0.45-0.55 m/s the 20 Hz loop sees the line move 2.2-2.8 cm between "
          "two samples, nearly the sensor spacing, so a curve exit or a swing on the following straight can carry both "
          "sensors past the tape. The paper reports its errors up to 0.55 m/s without saying whether every run finished; "
          "the twin says that at the two highest speeds this sensor layout and loop rate do not reliably hold the line "
@@ -366,9 +415,7 @@ void speed_section(Doc& d, const json& r) {
          "the failure, so the "
          "error columns at 175 and 200 understate the difficulty.\n\n";
   }
-  if (s.contains("paper"))
-    d << "**`paper`.** No trial at any speed completed; the robots spun in SEARCH after less than a metre, so the error "
-         "columns again only cover the first seconds.\n\n";
+  speed_paper(d, s);
 }
 
 void obstacle_section(Doc& d, const json& r) {
@@ -382,8 +429,8 @@ void obstacle_section(Doc& d, const json& r) {
     d << "| " << p.distance_cm << " cm | paper | " << fixed(p.detection_pct, 1) << " | - | - | " << fixed(p.false_positive_pct, 1)
       << " | " << fixed(p.response_ms, 0) << " | [" << fixed(p.ci_low_ms, 1) << ", " << fixed(p.ci_high_ms, 1) << "] | 25 |\n";
     for (const std::string& c : configs_of(o)) {
-      if (i >= o[c]["rows"].size()) continue;
-      const json& row = o[c]["rows"][i];
+      const json& row = row_with(at(o[c], {"rows"}), "distance_cm", p.distance_cm);
+      if (!row.is_object()) continue;
       const json& fp = o[c]["false_positives"];
       d << "| " << p.distance_cm << " cm | twin `" << c << "` (threshold " << fixed(row["threshold_cm"].get<double>(), 0)
         << " cm) | " << fixed(row["detection_pct"].get<double>(), 1) << " | " << fixed(row["debounced_pct"].get<double>(), 0)
@@ -413,7 +460,10 @@ void obstacle_section(Doc& d, const json& r) {
        "fall below a 20-25 cm threshold: the per-ping rate is a few in 10 000, and the 3 + 2 sample debounce turns them "
        "into no false DETECT at all. The paper's 0.3-1.4 % per distance is far higher and grows with distance, which "
        "a per-ping rate of spurious near echoes would not do; the paper does not say how it counted them.\n\n";
-  d << "**Response.** On the stand the robot brakes " << mean(at(o, {"tuned", "rows"})[0]["reaction_ms"], 0)
+  const std::string first = o.contains("tuned") || configs_of(o).empty() ? "tuned" : configs_of(o).front();
+  const json& response_rows = at(o, {first.c_str(), "rows"});
+  d << "**Response.** On the stand the robot " << (first == "tuned" ? std::string() : "(`" + first + "`) ") << "brakes "
+    << (response_rows.is_array() && !response_rows.empty() ? mean(response_rows[0]["reaction_ms"], 0) : std::string("-"))
     << " ms after the first ping that read the box as near (5 samples: 4 ping periods of 50 ms plus the wait for the "
        "tick). That is the floor of the printed algorithm, 3 + 2 samples at 20 Hz; the paper's 45-58 ms is shorter than "
        "one sample period and cannot be the time to a reaction. It could be the time from the box's appearance to the "
@@ -623,13 +673,18 @@ void ablation_section(Doc& d, const json& r) {
 void closing(Doc& d, const json& r) {
   d << "## Closing note\n\n";
   const json& t = at(r, {"tracking"});
-  d << "Mean tracking error at base PWM 150 (per-trial mean |lateral error|, n = " << count(at(t, {"tuned", "pid", "error_cm"}))
-    << " each): **paper as printed " << mean(at(t, {"paper", "pid", "error_cm"})) << " cm** (over the first "
-    << fixed(100 * num(t, {"paper", "pid", "follow_fraction"}, 0), 1) << " % of the run, before it lost the line; "
-    << frac(at(t, {"paper", "pid"})) << " completed), **default (tuned PID) " << mean(at(t, {"tuned", "pid", "error_cm"}))
-    << " cm** (" << frac(at(t, {"tuned", "pid"})) << "), **on-off " << mean(at(t, {"tuned", "onoff", "error_cm"}))
-    << " cm** (" << frac(at(t, {"tuned", "onoff"})) << "); the paper reports 1.18 cm (PID) and 2.08 cm (on-off). "
-    << "The full run took **" << duration(r["meta"]["wall_time_s"].get<double>()) << "** of wall time on "
+  if (at(t, {"tuned"}).is_object()) {
+    d << "Mean tracking error at base PWM 150 (per-trial mean |lateral error|, n = "
+      << count(at(t, {"tuned", "pid", "error_cm"})) << " each): ";
+    if (at(t, {"paper"}).is_object())
+      d << "**paper as printed " << mean(at(t, {"paper", "pid", "error_cm"})) << " cm** (over the first "
+        << fixed(100 * num(t, {"paper", "pid", "follow_fraction"}, 0), 1) << " % of the run, before it lost the line; "
+        << frac(at(t, {"paper", "pid"})) << " completed), ";
+    d << "**default (tuned PID) " << mean(at(t, {"tuned", "pid", "error_cm"})) << " cm** ("
+      << frac(at(t, {"tuned", "pid"})) << "), **on-off " << mean(at(t, {"tuned", "onoff", "error_cm"})) << " cm** ("
+      << frac(at(t, {"tuned", "onoff"})) << "); the paper reports 1.18 cm (PID) and 2.08 cm (on-off). ";
+  }
+  d << "The full run took **" << duration(r["meta"]["wall_time_s"].get<double>()) << "** of wall time on "
     << r["meta"]["jobs"].get<int>() << " processes (" << fixed(r["meta"].value("cpu_time_s", 0.0), 0) << " s of CPU).\n";
 }
 

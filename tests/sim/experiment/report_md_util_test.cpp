@@ -1,0 +1,134 @@
+#include "sim/experiment/report_md_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "sim/experiment/analysis.h"
+
+namespace {
+
+using nlohmann::json;
+using namespace lmsim::experiment;
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A summary_json object with every field (analysis.h).
+json summary(int n, double mean, double sd, double lo, double hi) {
+  return {{"n", n}, {"mean", mean}, {"sd", sd}, {"min", lo}, {"max", hi}, {"ci95", {lo, hi}}};
+}
+
+struct FixedCase {
+  double v;
+  int decimals;
+  const char* text;
+};
+
+TEST(ReportMdFixed, RoundsToTheDecimalsAndNeverPrintsMinusZero) {
+  const FixedCase cases[] = {
+      {0.652, 2, "0.65"},   {0.656, 2, "0.66"},      {12.0, 0, "12"},       {1e6, 1, "1000000.0"},
+      {-3.14159, 3, "-3.142"}, {-10.0, 0, "-10"},    {-100.0, 2, "-100.00"},
+      {-0.05, 2, "-0.05"},  // a real negative below 1 keeps its sign
+      {-0.06, 1, "-0.1"},
+      {-0.004, 2, "0.00"},  // rounds to zero: no "-0.00"
+      {-0.04, 1, "0.0"},    {-0.3, 0, "0"},          {-0.0, 2, "0.00"},
+  };
+  for (const FixedCase& c : cases) EXPECT_EQ(md::fixed(c.v, c.decimals), c.text) << c.v << " to " << c.decimals;
+}
+
+TEST(ReportMdFixed, NonFiniteIsADash) {
+  EXPECT_EQ(md::fixed(kNan, 2), "-");
+  EXPECT_EQ(md::fixed(kInf, 1), "-");
+  EXPECT_EQ(md::fixed(-kInf, 0), "-");
+}
+
+TEST(ReportMdDuration, SecondsThenMinutesAndSeconds) {
+  const std::pair<double, const char*> cases[] = {{0, "0 s"},           {59.4, "59 s"},        {59.6, "1 min 0 s"},
+                                                  {432, "7 min 12 s"},  {344.2, "5 min 44 s"}, {3600, "60 min 0 s"}};
+  for (const auto& [s, text] : cases) EXPECT_EQ(md::duration(s), text) << s;
+}
+
+TEST(ReportMdInterval, BracketsAPairElseDash) {
+  EXPECT_EQ(md::interval(json::array({1.08, 1.28}), 2), "[1.08, 1.28]");
+  EXPECT_EQ(md::interval(json::array({-0.004, 2.5}), 1), "[0.0, 2.5]");
+  EXPECT_EQ(md::interval(json::array({-1.5, -0.25}), 2), "[-1.50, -0.25]");
+  EXPECT_EQ(md::interval(json(), 2), "-");
+  EXPECT_EQ(md::interval(json::array(), 2), "-");
+  EXPECT_EQ(md::interval(json::array({1, 2, 3}), 2), "-");
+  EXPECT_EQ(md::interval(json::object(), 2), "-");
+}
+
+TEST(ReportMdCount, TheNOrZero) {
+  EXPECT_EQ(md::count(json{{"n", 7}}), 7);
+  EXPECT_EQ(md::count(json::object()), 0);
+  EXPECT_EQ(md::count(json()), 0);
+  EXPECT_EQ(md::count(json::array({1, 2})), 0);
+}
+
+TEST(ReportMdField, DashWhenNoSamplesOrNoValue) {
+  const json s = summary(3, 0.652, 0.091, 0.5, 0.8);
+  EXPECT_EQ(md::field(s, "sd"), "0.09");
+  EXPECT_EQ(md::field(s, "max", 1), "0.8");
+  EXPECT_EQ(md::field(s, "rmse"), "-");  // not in this summary
+  EXPECT_EQ(md::field(json{{"n", 2}, {"sd", nullptr}}, "sd"), "-");
+  EXPECT_EQ(md::field(json{{"n", 0}, {"mean", 1.0}}, "mean"), "-");  // n = 0 wins over a stray value
+  EXPECT_EQ(md::field(json(), "mean"), "-");
+}
+
+TEST(ReportMdMean, MeanAloneWithSdAndWithCi) {
+  const json two = summary(2, 0.652, 0.091, 0.62, 0.68);
+  EXPECT_EQ(md::mean(two), "0.65");
+  EXPECT_EQ(md::mean(two, 0), "1");
+  EXPECT_EQ(md::mean_sd(two), "0.65 +- 0.09");
+  EXPECT_EQ(md::mean_sd(two, 1), "0.7 +- 0.1");
+  EXPECT_EQ(md::ci(two), "[0.62, 0.68]");
+  EXPECT_EQ(md::ci(two, 1), "[0.6, 0.7]");
+}
+
+TEST(ReportMdMean, OneSampleHasNoSdNorCi) {
+  const json one = summary(1, 0.652, 0, 0.652, 0.652);
+  EXPECT_EQ(md::mean(one), "0.65");
+  EXPECT_EQ(md::mean_sd(one), "0.65");
+  EXPECT_EQ(md::ci(one), "-");
+}
+
+TEST(ReportMdMean, NoSamplesIsADashEverywhere) {
+  const json none = summary_of({});  // {"n": 0}, what the analysis writes
+  EXPECT_EQ(md::mean(none), "-");
+  EXPECT_EQ(md::mean_sd(none), "-");
+  EXPECT_EQ(md::ci(none), "-");
+  EXPECT_EQ(md::mean(json()), "-");
+}
+
+TEST(ReportMdMean, ReadsTheAnalysisSummaries) {
+  const json s = summary_of({0.6, 0.7});  // sd 0.0707, CI 0.65 +- 12.706 * 0.05
+  EXPECT_EQ(md::mean_sd(s), "0.65 +- 0.07");
+  EXPECT_EQ(md::ci(s, 1), "[0.0, 1.3]");
+  EXPECT_EQ(md::field(s, "min"), "0.60");
+  EXPECT_EQ(md::field(s, "rmse", 3), "0.652");
+}
+
+TEST(ReportMdPValue, TinyScientificOrThreeDecimals) {
+  const std::pair<double, const char*> cases[] = {
+      {0.5, "0.500"},        {0.0354938, "0.035"}, {0.001, "0.001"},     {0.000999, "1.0e-03"},
+      {9.9e-08, "9.9e-08"}, {1e-10, "1.0e-10"},    {9.9e-11, "< 1e-10"}, {0, "< 1e-10"},
+  };
+  for (const auto& [p, text] : cases) EXPECT_EQ(md::p_value(p), text) << p;
+  EXPECT_EQ(md::p_value(kNan), "-");
+  EXPECT_EQ(md::p_value(kInf), "-");
+}
+
+TEST(ReportMdDoc, StreamsAndLinksFiguresOnlyWhenDrawn) {
+  md::Doc with("results", true), without("results", false);
+  for (md::Doc* d : {&with, &without}) {
+    *d << "mean " << md::fixed(0.652, 2) << " cm, n = " << 3 << "\n";
+    d->figure("error_time.png", "error over time");
+    *d << "end";
+  }
+  EXPECT_EQ(with.str(), "mean 0.65 cm, n = 3\n![error over time](results/error_time.png)\n\nend");
+  EXPECT_EQ(without.str(), "mean 0.65 cm, n = 3\nend");
+}
+
+}  // namespace

@@ -1,0 +1,296 @@
+#include "sim/experiment/report_text.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sim/experiment/analysis.h"
+
+namespace {
+
+using nlohmann::json;
+using namespace lmsim::experiment;
+
+json summary(int n, double mean, double sd, double lo, double hi, double ci_lo, double ci_hi) {
+  return {{"n", n}, {"mean", mean}, {"sd", sd}, {"min", lo}, {"max", hi}, {"ci95", {ci_lo, ci_hi}}};
+}
+
+json course_group(int trials, int completed, const json& error_cm) {
+  return {{"trials", trials}, {"completed", completed}, {"error_cm", error_cm}};
+}
+
+std::string results_text(const json& r) {
+  std::ostringstream out;
+  print_results(out, r);
+  return out.str();
+}
+
+std::string tune_text(const json& t) {
+  std::ostringstream out;
+  print_tune(out, t);
+  return out.str();
+}
+
+// The table lines that start with `first`, with each run of padding reduced to
+// one space: "tuned pid 3 2 0.50 ..." (the cells in order, whatever the widths).
+std::vector<std::string> rows(const std::string& text, const std::string& first) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::string squeezed;
+    for (char c : line)
+      if (c != ' ' || (!squeezed.empty() && squeezed.back() != ' ')) squeezed += c;
+    if (!squeezed.empty() && squeezed.back() == ' ') squeezed.pop_back();
+    if (squeezed.rfind(first + " ", 0) == 0) out.push_back(squeezed);
+  }
+  return out;
+}
+
+std::string row(const std::string& text, const std::string& first) {
+  const std::vector<std::string> r = rows(text, first);
+  return r.empty() ? "no line starting with " + first : r.front();
+}
+
+json tuned_tracking() {
+  return {{"pid", course_group(3, 2, summary(3, 0.5, 0.1, 0.4, 0.6, 0.25, 0.75))},
+          {"onoff", course_group(3, 3, summary(3, 0.8, 0.05, 0.75, 0.85, 0.68, 0.92))},
+          {"welch", {{"t", 4.243}, {"df", 2.94}, {"p_one_tailed", 0.0123}}},
+          {"cohens_d", 3.79},
+          {"improvement_mean_pct", 37.5},
+          {"improvement_sd_pct", -100.0},
+          {"figure", {{"pid", {{"rmse_cm", summary(2, 0.944, 0.19, 0.8, 1.1, 0.5, 1.4)}}},
+                      {"onoff", {{"rmse_cm", summary(2, 1.206, 0.08, 1.1, 1.3, 1.0, 1.4)}}}}}};
+}
+
+TEST(ReportTextTracking, TwinRowsBesideThePrintedOnes) {
+  const std::string s = results_text({{"tracking", {{"tuned", tuned_tracking()}}}});
+  EXPECT_NE(s.find("Table IV - tracking error at base PWM 150"), std::string::npos);
+  EXPECT_EQ(row(s, "printed on-off"), "printed on-off 50 - 2.08 0.52 1.20 3.50 [1.94, 2.22]");
+  EXPECT_EQ(row(s, "printed PID"), "printed PID 50 - 1.18 0.34 0.60 2.20 [1.06, 1.30]");
+  // n = trials, done = completed, then mean, sd, min, max and the CI
+  EXPECT_EQ(row(s, "tuned pid"), "tuned pid 3 2 0.50 0.10 0.40 0.60 [0.25, 0.75]");
+  EXPECT_EQ(row(s, "tuned onoff"), "tuned onoff 3 3 0.80 0.05 0.75 0.85 [0.68, 0.92]");
+}
+
+TEST(ReportTextTracking, WelchAndFigureLines) {
+  const std::string s = results_text({{"tracking", {{"tuned", tuned_tracking()}}}});
+  EXPECT_NE(s.find("    tuned: improvement 37.5 % (mean), -100.0 % (sd); Welch t 4.24, df 2.9, p (one-tailed) 0.012; "
+                   "Cohen's d 3.79\n"),
+            std::string::npos)
+      << s;
+  EXPECT_NE(s.find("    tuned: Fig. (two 90 deg curves, first 10 s) RMSE pid 0.94 cm, on-off 1.21 cm  (paper 0.32 / 1.84)\n"),
+            std::string::npos)
+      << s;
+}
+
+TEST(ReportTextTracking, NoWelchNoFigureWhenTheAnalysisHasNone) {
+  json t = tuned_tracking();
+  t.erase("welch");
+  t.erase("figure");
+  const std::string s = results_text({{"tracking", {{"tuned", t}}}});
+  EXPECT_EQ(s.find("tuned: improvement"), std::string::npos);
+  EXPECT_EQ(s.find("tuned: Fig."), std::string::npos);
+  EXPECT_NE(s.find("printed: improvement 43.3 %"), std::string::npos);
+}
+
+TEST(ReportTextTracking, EmptyGroupIsDashes) {
+  // What analyze_tracking writes for a group with no usable trial.
+  const json t = analyze_tracking({}, {});
+  const std::string s = results_text({{"tracking", {{"paper", t}}}});
+  EXPECT_EQ(row(s, "paper pid"), "paper pid 0 0 - - - - -");
+}
+
+TEST(ReportTextTracking, ReadsWhatTheAnalysisWrites) {
+  std::vector<TrialRecord> pid(4), onoff(4);
+  for (int i = 0; i < 4; ++i) {
+    pid[i].error_frames = onoff[i].error_frames = 100;
+    pid[i].error_mean_cm = 1 + i;  // 1..4: mean 2.5, sd 1.29, CI 2.5 +- 3.182 * 1.291 / 2
+    onoff[i].error_mean_cm = 3 + i;
+    pid[i].completed = i < 3;
+  }
+  const std::string s = results_text({{"tracking", {{"tuned", analyze_tracking(pid, onoff)}}}});
+  EXPECT_EQ(row(s, "tuned pid"), "tuned pid 4 3 2.50 1.29 1.00 4.00 [0.45, 4.55]");
+  EXPECT_NE(s.find("tuned: improvement 44.4 % (mean), 0.0 % (sd); Welch t 2.19, df 6.0, p (one-tailed) 0.035; "
+                   "Cohen's d 1.55"),
+            std::string::npos)
+      << s;
+}
+
+json speed_row(int pwm, int trials, double completion) {
+  return {{"pwm", pwm},
+          {"trials", trials},
+          {"completion", completion},
+          {"straight_speed_m_s", summary(4, 0.2449, 0.01, 0.23, 0.26, 0.23, 0.26)},
+          {"course_speed_m_s", summary(4, 0.251, 0.01, 0.24, 0.26, 0.24, 0.26)},
+          {"error_cm", summary(4, 0.523, 0.081, 0.41, 0.816, 0.4, 0.65)},
+          {"rmse_pooled_cm", 0.7549}};
+}
+
+TEST(ReportTextSpeed, RowsPerPwmWithCompletionPercent) {
+  json slow = speed_row(200, 4, 0.75);
+  slow["straight_speed_m_s"] = {{"n", 0}};  // no trial reached the straight
+  const std::string s = results_text({{"speed", {{"tuned", {speed_row(100, 4, 1.0), slow}}}}});
+  EXPECT_EQ(row(s, "printed"), "printed 100 40 - 0.25 - 0.80 0.27 1.5 0.89");
+  const std::vector<std::string> twin = rows(s, "tuned");
+  ASSERT_EQ(twin.size(), 2u) << s;
+  EXPECT_EQ(twin[0], "tuned 100 4 100% 0.24 0.25 0.52 0.08 0.82 0.75");
+  EXPECT_EQ(twin[1], "tuned 200 4 75% - 0.25 0.52 0.08 0.82 0.75");
+}
+
+json obstacle_config() {
+  return {{"rows",
+           {{{"distance_cm", 10.0},
+             {"encounters", 25},
+             {"detection_pct", 99.3},
+             {"recognized_pct", 100.0},
+             {"braked_pct", 96.0},
+             {"reaction_ms", summary(24, 203.4, 10, 190, 220, 198.2, 208.6)}},
+            {{"distance_cm", 40.0},
+             {"encounters", 25},
+             {"detection_pct", 99.28},
+             {"recognized_pct", 0.0},
+             {"braked_pct", 0.0},
+             {"reaction_ms", {{"n", 0}}}}}},
+          {"false_positives",
+           {{"false_positive_pct", 0.0307},
+            {"near_pings", 3.0},
+            {"pings", 9759.0},
+            {"false_detect_entries", 1},
+            {"km", 0.184}}}};
+}
+
+TEST(ReportTextObstacle, RowsAndFalsePositiveLine) {
+  const std::string s = results_text({{"obstacle", {{"tuned", obstacle_config()}}}});
+  const std::vector<std::string> twin = rows(s, "tuned");
+  ASSERT_EQ(twin.size(), 2u) << s;
+  EXPECT_EQ(twin[0], "tuned 10 25 99.3 0.03 100 96 203 [198, 209]");
+  EXPECT_EQ(twin[1], "tuned 40 25 99.3 0.03 0 0 - -");  // no reaction: dashes
+  EXPECT_NE(s.find("    tuned: false positives = near readings on the obstacle-free course: 3 of 9759 pings; "
+                   "false DETECT entries 1 over 0.18 km\n"),
+            std::string::npos)
+      << s;
+}
+
+json fsm_metric(int n, double mean, double success) {
+  return {{"s", n ? summary(n, mean, 0.123, mean - 0.2, mean + 0.2, mean - 0.05, mean + 0.05) : json{{"n", 0}}},
+          {"success_pct", success}};
+}
+
+TEST(ReportTextFsm, FiveMetricsInOrder) {
+  const json f = {{"detect_to_avoid", fsm_metric(50, 1.1, 100)},
+                  {"avoid_completion", fsm_metric(50, 6.2, 98)},
+                  {"reacquisition", fsm_metric(48, 2.24, 96)},
+                  {"recovery", fsm_metric(0, 0, 0)},
+                  {"detect_to_brake", fsm_metric(50, 0.1, 100)}};
+  const std::string s = results_text({{"fsm", {{"tuned", f}}}});
+  const std::vector<std::string> twin = rows(s, "tuned");
+  ASSERT_EQ(twin.size(), 5u) << s;
+  EXPECT_EQ(twin[0], "tuned Detect to avoid 1.10 0.12 100% [1.05, 1.15]");
+  EXPECT_EQ(twin[1], "tuned Avoid completion 6.20 0.12 98% [6.15, 6.25]");
+  EXPECT_EQ(twin[2], "tuned Line reacquisition 2.24 0.12 96% [2.19, 2.29]");
+  EXPECT_EQ(twin[3], "tuned Recovery from loss - - 0% -");
+  EXPECT_EQ(twin[4], "tuned (DETECT to brake) 0.10 0.12 100% [0.05, 0.15]");
+}
+
+json power_config(double straight, double search, double ma, double h) {
+  json modes = json::array();
+  for (double d : {straight, 16.42, 11.1, search, 0.05}) modes.push_back({{"duty_pct", d}});
+  return {{"modes", modes}, {"weighted_ma", ma}, {"runtime_h", h}};
+}
+
+TEST(ReportTextPower, OneColumnPerConfiguration) {
+  const std::string s = results_text(
+      {{"power", {{"tuned", power_config(64.46, 7.9, 415.3, 5.297)}, {"paper", power_config(4.4, 95.4, 475.2, 4.63)}}}});
+  // json objects iterate by key: paper before tuned
+  EXPECT_EQ(row(s, "mode"), "mode mA printed % paper % tuned %");
+  EXPECT_EQ(row(s, "Following (straight)"), "Following (straight) 380 60 4.4 64.5");
+  EXPECT_EQ(row(s, "Search/rotation"), "Search/rotation 480 5 95.4 7.9");
+  EXPECT_EQ(row(s, "weighted (mA)"), "weighted (mA) 412 475 415");
+  EXPECT_EQ(row(s, "runtime (h)"), "runtime (h) 5.2 4.6 5.3");
+}
+
+json ablation_row(const std::string& config, const std::string& protocol, json result, json baseline) {
+  result["protocol"] = baseline["protocol"] = protocol;
+  return {{"config", config}, {"protocol", protocol}, {"changes", "-"}, {"result", result}, {"baseline", baseline}};
+}
+
+TEST(ReportTextAblation, OneSentencePerProtocol) {
+  const json a = json::array(
+      {ablation_row("tuned-binary", "tracking",
+                    {{"trials", 10}, {"completed", 1}, {"error_mean_cm", 0.493}, {"progress_m_mean", 13.94}},
+                    {{"trials", 10}, {"completed", 10}, {"error_mean_cm", 0.548}, {"progress_m_mean", 18.1}}),
+       ablation_row("tuned-no-forgive", "encounter",
+                    {{"trials", 50}, {"avoided", 47}, {"contact", 2}, {"stop_gap_cm_mean", 11.63}},
+                    {{"trials", 50}, {"avoided", 48}, {"contact", 1}, {"stop_gap_cm_mean", 11.57}}),
+       ablation_row("tuned-no-search-timeout", "lineloss-unrecoverable",
+                    {{"trials", 10}, {"gave_up", 0}, {"search_s_mean", 21.4}},
+                    {{"trials", 10}, {"gave_up", 7}, {"search_s_mean", 15.2}})});
+  const std::string s = results_text({{"ablation", a}});
+  EXPECT_NE(s.find("  tuned-binary: completed 1/10 (default 10), error 0.49 cm (default 0.55), progress 13.9 m\n"),
+            std::string::npos)
+      << s;
+  EXPECT_NE(s.find("  tuned-no-forgive: avoided 47/50 (default 48), contact 2 (default 1), stop gap 11.6 cm (default 11.6)\n"),
+            std::string::npos)
+      << s;
+  EXPECT_NE(s.find("  tuned-no-search-timeout: stopped 0/10 (default 7), searching 21 s (default 15)\n"), std::string::npos)
+      << s;
+}
+
+TEST(ReportTextSections, OnlyThoseInTheResults) {
+  EXPECT_EQ(results_text(json::object()), "");
+  const std::string s = results_text({{"speed", {{"tuned", {speed_row(150, 4, 1.0)}}}}, {"paper_checks", {{"x", 1}}}});
+  EXPECT_NE(s.find("Table V - speed sweep"), std::string::npos);
+  for (const char* absent : {"Table IV", "Table VI", "Table VII", "Table VIII", "Ablations", "Ziegler"})
+    EXPECT_EQ(s.find(absent), std::string::npos) << absent;
+}
+
+json tune(bool found) {
+  const json course = {{"trials", 10}, {"completed", 0}, {"error_cm", summary(10, 2.186, 0.3, 1.8, 2.6, 2.0, 2.4)}};
+  return {{"config", "tuned"},
+          {"base_pwm", 150},
+          {"straight_cm", 1000.0},
+          {"points",
+           {{{"kp", 4.8}, {"seeds", 3}, {"on_line", 0}, {"verdict", "lost the line"}, {"period_s", 0.0},
+             {"amplitude_cm", 0.0}, {"error_mean_cm", 0.0}},
+            {{"kp", 19.03}, {"seeds", 3}, {"on_line", 3}, {"verdict", "sustained"}, {"period_s", 1.789},
+             {"amplitude_cm", 1.804}, {"error_mean_cm", 1.181}}}},
+          {"found", found},
+          {"ku_first", 19.03},
+          {"tu_first_s", 1.789},
+          {"ku_edge", 215.27},
+          {"tu_edge_s", 0.5712},
+          {"edge_reason", "at Kp 256.0: lost the line"},
+          {"gains",
+           {{{"name", "zn-first"}, {"source", "ZN first"}, {"kp", 11.418}, {"ki", 12.74}, {"kd", 2.5489}, {"course", course}},
+            {{"name", "zn-edge"}, {"source", "ZN edge"}, {"kp", 129.16}, {"ki", 453.3}, {"kd", 9.2041}},
+            {{"name", "shipped"}, {"source", "shipped"}, {"kp", 100.0}, {"ki", 10.0}, {"kd", 10.0}}}}};
+}
+
+TEST(ReportTextTune, PointsAndGainsTable) {
+  const std::string s = tune_text(tune(true));
+  EXPECT_NE(s.find("Ziegler-Nichols Type 2 on the twin (config tuned, base PWM 150, Ki = Kd = 0, 10 m straight)\n"),
+            std::string::npos)
+      << s;
+  EXPECT_EQ(row(s, "19.0"), "19.0 3/3 sustained 1.79 1.80 1.18");
+  EXPECT_EQ(row(s, "4.8"), "4.8 0/3 lost the line 0.00 0.00 0.00");
+  // K_u and T_u only for the ZN sets; the course columns only where it ran
+  EXPECT_EQ(row(s, "twin: ZN first"), "twin: ZN first 19.0 1.79 11.42 12.74 2.549 2.19 0/10");
+  EXPECT_EQ(row(s, "twin: ZN edge"), "twin: ZN edge 215.3 0.57 129.16 453.30 9.204 - -");
+  EXPECT_EQ(row(s, "twin: shipped"), "twin: shipped 100.00 10.00 10.000 - -");
+  EXPECT_NE(s.find("  stability edge: at Kp 256.0: lost the line\n"), std::string::npos);
+  EXPECT_EQ(s.find("no Kp of the grid"), std::string::npos);
+}
+
+TEST(ReportTextTune, NothingFoundSaysSo) {
+  const std::string s = tune_text(tune(false));
+  EXPECT_NE(s.find("  no Kp of the grid gave a sustained oscillation\n"), std::string::npos);
+  EXPECT_EQ(s.find("stability edge"), std::string::npos);
+}
+
+TEST(ReportTextTune, PartOfTheResults) {
+  EXPECT_EQ(results_text({{"tune", tune(true)}}), tune_text(tune(true)));
+}
+
+}  // namespace
