@@ -8,15 +8,15 @@
 #include <vector>
 
 #include "sim/experiment/analysis.h"
+#include "results_fixtures.h"
 
 namespace {
 
+using lmsim::experiment::test::summary;
+using lmsim::experiment::test::tune_results;
+
 using nlohmann::json;
 using namespace lmsim::experiment;
-
-json summary(int n, double mean, double sd, double lo, double hi, double ci_lo, double ci_hi) {
-  return {{"n", n}, {"mean", mean}, {"sd", sd}, {"min", lo}, {"max", hi}, {"ci95", {ci_lo, ci_hi}}};
-}
 
 json meta() {
   return {{"command", "lmsim experiment all --out docs/results"},
@@ -660,33 +660,9 @@ TEST(ReportMdPower, OnlyTheConfigurationsRun) {
 
 // ---- the tuning check
 
-json tune(bool found) {
-  const json course = {{"trials", 10}, {"completed", 0}, {"error_cm", summary(10, 2.186, 0.3, 1.8, 2.6, 2.0, 2.4)}};
-  return {{"config", "tuned"},
-          {"base_pwm", 150},
-          {"straight_cm", 1000.0},
-          {"seeds", 3},
-          {"skip_s", 4.0},
-          {"points",
-           {{{"kp", 4.8}, {"seeds", 3}, {"on_line", 0}, {"verdict", "lost the line"}, {"period_s", 0.0},
-             {"amplitude_cm", 0.0}, {"error_mean_cm", 0.0}},
-            {{"kp", 19.03}, {"seeds", 3}, {"on_line", 3}, {"verdict", "sustained"}, {"period_s", 1.789},
-             {"amplitude_cm", 1.804}, {"error_mean_cm", 1.181}}}},
-          {"found", found},
-          {"ku_first", 19.03},
-          {"tu_first_s", 1.789},
-          {"ku_edge", 215.27},
-          {"tu_edge_s", 0.5712},
-          {"edge_reason", "at Kp 256.0: lost the line"},
-          {"gains",
-           {{{"name", "zn-first"}, {"source", "ZN first"}, {"kp", 11.418}, {"ki", 12.74}, {"kd", 2.5489}, {"course", course}},
-            {{"name", "zn-edge"}, {"source", "ZN edge"}, {"kp", 129.16}, {"ki", 453.3}, {"kd", 9.2041}},
-            {{"name", "shipped"}, {"source", "shipped"}, {"kp", 100.0}, {"ki", 10.0}, {"kd", 10.0}}}}};
-}
-
 TEST(ReportMdTune, SweepAndGainsTables) {
   json r = base();
-  r["tune"] = tune(true);
+  r["tune"] = tune_results(true);
   const std::string t = section(report(r), "## Ziegler-Nichols");
   EXPECT_TRUE(has(t, "configuration `tuned`, base PWM 150, `set ki 0`, `set kd 0`, Kp raised over a geometric grid, 3 "
                      "robots per Kp on a 10 m straight started 1 cm off the line; the lateral error after the first 4 s"));
@@ -699,7 +675,7 @@ TEST(ReportMdTune, SweepAndGainsTables) {
 
 TEST(ReportMdTune, WhatTheTwinFound) {
   json r = base();
-  r["tune"] = tune(true);
+  r["tune"] = tune_results(true);
   std::string md = report(r);
   std::string t = section(md, "## Ziegler-Nichols");
   EXPECT_TRUE(has(t, "**What the twin found.** Below Kp = 19.0 the robot drifts"));
@@ -710,7 +686,7 @@ TEST(ReportMdTune, WhatTheTwinFound) {
             "- **Ziegler-Nichols on the twin**: the first sustained oscillation at Kp = 19.0 (T = 1.79 s), the loop's "
             "stability edge at Kp = 215.3 (T = 0.57 s); the paper: K_u = 8.5, T_u = 0.4 s.");
 
-  r["tune"] = tune(false);
+  r["tune"] = tune_results(false);
   md = report(r);
   t = section(md, "## Ziegler-Nichols");
   EXPECT_TRUE(has(t, "**What the twin found.** No Kp of the grid gave a sustained oscillation by the criterion above."));
@@ -722,7 +698,7 @@ TEST(ReportMdTune, WhatTheTwinFound) {
 
 TEST(ReportMdTune, NoSweepNoSection) {
   json r = base();
-  r["tune"] = tune(true);
+  r["tune"] = tune_results(true);
   r["tune"].erase("points");
   EXPECT_FALSE(has(report(r), "## Ziegler-Nichols"));
 }

@@ -7,15 +7,15 @@
 #include <vector>
 
 #include "sim/experiment/analysis.h"
+#include "results_fixtures.h"
 
 namespace {
 
+using lmsim::experiment::test::summary;
+using lmsim::experiment::test::tune_results;
+
 using nlohmann::json;
 using namespace lmsim::experiment;
-
-json summary(int n, double mean, double sd, double lo, double hi, double ci_lo, double ci_hi) {
-  return {{"n", n}, {"mean", mean}, {"sd", sd}, {"min", lo}, {"max", hi}, {"ci95", {ci_lo, ci_hi}}};
-}
 
 json course_group(int trials, int completed, const json& error_cm) {
   return {{"trials", trials}, {"completed", completed}, {"error_cm", error_cm}};
@@ -246,30 +246,8 @@ TEST(ReportTextSections, OnlyThoseInTheResults) {
     EXPECT_EQ(s.find(absent), std::string::npos) << absent;
 }
 
-json tune(bool found) {
-  const json course = {{"trials", 10}, {"completed", 0}, {"error_cm", summary(10, 2.186, 0.3, 1.8, 2.6, 2.0, 2.4)}};
-  return {{"config", "tuned"},
-          {"base_pwm", 150},
-          {"straight_cm", 1000.0},
-          {"points",
-           {{{"kp", 4.8}, {"seeds", 3}, {"on_line", 0}, {"verdict", "lost the line"}, {"period_s", 0.0},
-             {"amplitude_cm", 0.0}, {"error_mean_cm", 0.0}},
-            {{"kp", 19.03}, {"seeds", 3}, {"on_line", 3}, {"verdict", "sustained"}, {"period_s", 1.789},
-             {"amplitude_cm", 1.804}, {"error_mean_cm", 1.181}}}},
-          {"found", found},
-          {"ku_first", 19.03},
-          {"tu_first_s", 1.789},
-          {"ku_edge", 215.27},
-          {"tu_edge_s", 0.5712},
-          {"edge_reason", "at Kp 256.0: lost the line"},
-          {"gains",
-           {{{"name", "zn-first"}, {"source", "ZN first"}, {"kp", 11.418}, {"ki", 12.74}, {"kd", 2.5489}, {"course", course}},
-            {{"name", "zn-edge"}, {"source", "ZN edge"}, {"kp", 129.16}, {"ki", 453.3}, {"kd", 9.2041}},
-            {{"name", "shipped"}, {"source", "shipped"}, {"kp", 100.0}, {"ki", 10.0}, {"kd", 10.0}}}}};
-}
-
 TEST(ReportTextTune, PointsAndGainsTable) {
-  const std::string s = tune_text(tune(true));
+  const std::string s = tune_text(tune_results(true));
   EXPECT_NE(s.find("Ziegler-Nichols Type 2 on the twin (config tuned, base PWM 150, Ki = Kd = 0, 10 m straight)\n"),
             std::string::npos)
       << s;
@@ -284,13 +262,13 @@ TEST(ReportTextTune, PointsAndGainsTable) {
 }
 
 TEST(ReportTextTune, NothingFoundSaysSo) {
-  const std::string s = tune_text(tune(false));
+  const std::string s = tune_text(tune_results(false));
   EXPECT_NE(s.find("  no Kp of the grid gave a sustained oscillation\n"), std::string::npos);
   EXPECT_EQ(s.find("stability edge"), std::string::npos);
 }
 
 TEST(ReportTextTune, PartOfTheResults) {
-  EXPECT_EQ(results_text({{"tune", tune(true)}}), tune_text(tune(true)));
+  EXPECT_EQ(results_text({{"tune", tune_results(true)}}), tune_text(tune_results(true)));
 }
 
 }  // namespace
