@@ -2,6 +2,7 @@
 // the behaviours the paper and the firmware issue specify, in simulated time.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -215,6 +216,27 @@ TEST_F(FirmwareTest, ButtonCalibratesSavesAndStarts) {
   EXPECT_EQ(board.uart.find("# button: stop", from).size(), 1u);
   EXPECT_EQ(board.bridge.command().left, 0);
   EXPECT_EQ(board.bridge.command().right, 0);
+}
+
+// The deepest stack the firmware reaches (a `load` while streaming, with a
+// record to read, following a line) leaves a margin; `status` reports the
+// painted bytes never touched (docs/size.md).
+TEST_F(FirmwareTest, StackKeepsAMarginOnTheDeepestPath) {
+  board.command("save");
+  board.ir.set_mv(kEdgeMv, kWhiteMv);
+  board.command("go");
+  board.start_streaming();
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(board.command("load").rfind("OK loaded", 0), 0u);
+    board.command("params");
+    board.run_ms(200);
+  }
+  const std::string status = board.command("status");
+  const size_t at = status.find(" stack=");
+  ASSERT_NE(at, std::string::npos) << status;
+  const int unused = std::stoi(status.substr(at + 7));
+  std::printf("stack never touched: %d B (%s)\n", unused, status.c_str());
+  EXPECT_GE(unused, 400) << status;
 }
 
 TEST_F(FirmwareTest, CorruptedEepromFallsBackToDefaultsWithAMessage) {
