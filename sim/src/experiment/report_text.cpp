@@ -40,7 +40,7 @@ void row(std::ostream& out, const std::vector<std::string>& cells, const std::ve
 
 void tracking(std::ostream& out, const json& t) {
   out << "\nTable IV - tracking error at base PWM 150 (per-trial mean |lateral error|, cm)\n";
-  const std::vector<int> w = {22, 6, 9, 7, 7, 7, 16, 10};
+  const std::vector<int> w = {22, 6, 9, 7, 7, 7, 7, 16};  // the CI "[0.53, 0.57]" is the widest cell
   row(out, {"source / control", "n", "done", "mean", "sd", "min", "max", "95% CI"}, w);
   using namespace paper;
   for (const auto* p : {&kOnOff, &kPid})
