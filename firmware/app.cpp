@@ -261,7 +261,7 @@ void App::run_line() {
       pilot_.start();
       return reply(true, LM_F("go"));
     case kCmdStop:
-      pilot_.stop();
+      stop_now();
       return reply(true, LM_F("stop"));
     case kCmdStream: return cmd_stream(a1);
     case kCmdReset:
@@ -360,16 +360,10 @@ void App::cmd_cal(const char* arg) {
   }
   if (busy_reply()) return;
   if (pilot_.running()) return reply(false, LM_F("busy: running, 'stop' first"));
-  if (text_equal_flash(arg, wWhite)) {
-    calibrator_.reset();
-    cal_phase_ = CalPhase::White;  // the reply comes when the samples are in
-    return;
-  }
+  if (text_equal_flash(arg, wWhite)) return begin_cal(CalPhase::White);  // the reply comes when the samples are in
   if (text_equal_flash(arg, wBlack)) {
     if (calibrator_.white_count() < CalLimits{}.samples) return reply(false, LM_F("cal: run 'cal white' first"));
-    calibrator_.reset_black();  // a repeat after a failure measures afresh
-    cal_phase_ = CalPhase::Black;
-    return;
+    return begin_cal(CalPhase::Black);  // a repeat after a failure measures afresh
   }
   if (text_equal_flash(arg, LM_F("reset"))) {
     settings_.cal = default_calibration();
@@ -483,13 +477,25 @@ void App::cmd_stream(const char* arg) {
   }
   if (text_equal_flash(arg, wOff)) {
     streaming_ = false;
-    if (job_ == Job::StreamDump) job_ = Job::None;
     return reply(true, LM_F("stream off"));
   }
   usage(kCmdStream);
 }
 
 // ---------------------------------------------------------------- button
+
+void App::stop_now() {
+  pilot_.stop();
+  const MotorCommand coast = kCoast;  // a copy on the stack: kCoast's address would put it in .data (RAM)
+  board::motors_write(coast);         // now, not at the next tick
+}
+
+void App::begin_cal(CalPhase phase) {
+  if (phase == CalPhase::White) calibrator_.reset();
+  else calibrator_.reset_black();
+  cal_phase_ = phase;
+  led_ = 0;  // an earlier result no longer shows
+}
 
 void App::button(bool down) {
   if (!down) {
@@ -498,9 +504,12 @@ void App::button(bool down) {
     if (held >= kButtonPressTicks && held != kButtonUsed) button_released(held);
     return;
   }
+  if (button_ticks_ == kButtonUsed) return;  // this press has stopped the robot
   if (button_ticks_ < kButtonUsed - 1) ++button_ticks_;
-  if (button_ticks_ == kButtonPressTicks && pilot_.running()) {  // stop at once, not on release
-    pilot_.stop();
+  // Running (also when `go` came while the button was already down): a press
+  // stops at once, not on release.
+  if (button_ticks_ >= kButtonPressTicks && pilot_.running()) {
+    stop_now();
     button_ticks_ = kButtonUsed;
     note(LM_F("# button: stop"));
   }
@@ -517,26 +526,31 @@ void App::button_released(uint8_t held_ticks) {
   }
   const uint8_t need = CalLimits{}.samples;
   if (calibrator_.white_count() >= need && calibrator_.black_count() < need) {
-    calibrator_.reset_black();
-    cal_phase_ = CalPhase::BlackThenSave;
+    begin_cal(CalPhase::BlackThenSave);
     return note(LM_F("# button: cal black"));
   }
-  calibrator_.reset();
-  cal_phase_ = CalPhase::White;
+  begin_cal(CalPhase::White);
   note(LM_F("# button: cal white"));
 }
 
+// 2 s of ticks, at least 4 so a blink can be told from a steady light (4 s
+// at tick_ms 1000), at most 127 (1.27 s at tick_ms 10).
 void App::show_cal_result(bool verified) {
-  uint16_t ticks = static_cast<uint16_t>(2000 / settings_.config.tick_ms);  // 2 s
-  if (ticks > 0x7F) ticks = 0x7F;
-  if (ticks == 0) ticks = 1;
+  uint16_t ticks = static_cast<uint16_t>(2000 / settings_.config.tick_ms);
+  if (ticks > kLedTicks) ticks = kLedTicks;
+  if (ticks < 4) ticks = 4;
   led_ = static_cast<uint8_t>(ticks | (verified ? 0 : kLedBlink));
 }
 
 bool App::led_on() const {
   if (cal_phase_ != CalPhase::Idle) return true;
-  if ((led_ & static_cast<uint8_t>(~kLedBlink)) == 0) return false;
-  return (led_ & kLedBlink) == 0 || (now_ms_ & 0x100) != 0;  // refused: ~2 Hz blink
+  const uint8_t left = led_ & kLedTicks;
+  if (left == 0 || (led_ & kLedBlink) == 0) return left != 0;
+  // Refused: on and off for 250 ms each (one tick each when ticks are longer),
+  // counted on the countdown itself since the LED changes only once per tick.
+  uint16_t half = static_cast<uint16_t>(250 / settings_.config.tick_ms);
+  if (half == 0) half = 1;
+  return ((left / half) & 1) != 0;
 }
 
 // ---------------------------------------------------------------- tick
@@ -544,7 +558,7 @@ bool App::led_on() const {
 MotorCommand App::tick(uint32_t now_ms, const uint16_t* left, const uint16_t* right, uint8_t n,
                        const EchoSample* echoes, uint8_t n_echoes) {
   now_ms_ = now_ms;
-  if (led_ & static_cast<uint8_t>(~kLedBlink)) --led_;  // keeps kLedBlink
+  if (led_ & kLedTicks) --led_;  // keeps kLedBlink
   if (cal_phase_ != CalPhase::Idle) {
     const bool white = cal_phase_ == CalPhase::White;
     for (uint8_t i = 0; i < n; ++i) {

@@ -41,12 +41,13 @@ class App {
   void poll();  // runs a pending command, continues listings, finishes a save
   MotorCommand tick(uint32_t now_ms, const uint16_t* left, const uint16_t* right, uint8_t n,
                     const EchoSample* echoes, uint8_t n_echoes);
-  // The push-button on D8, sampled once per tick before tick() (docs/serial.md,
+  // The push-button on D8, sampled once per tick after tick() (docs/serial.md,
   // "Push-button"). Held for two ticks it counts as pressed. Running: a press
-  // stops. Stopped: a short press takes the next calibration step (white, then
-  // black, verified and saved), a press held for 1 s or more starts on release.
+  // stops at once. Stopped: a short press takes the next calibration step
+  // (white, then black, verified and saved), one held for 1 s or more starts on
+  // release.
   void button(bool down);
-  // The LED on D13: on while a calibration samples, then 2 s steady (verified)
+  // The LED on D13: on while a calibration samples, then ~2 s steady (verified)
   // or blinking (refused). Outside that it only shows the tick's work.
   bool led_on() const;
 
@@ -71,6 +72,7 @@ class App {
   static constexpr uint8_t kButtonPressTicks = 2;  // held this long it is a press, not a glitch
   static constexpr uint8_t kButtonUsed = 0xFF;     // button_ticks_ once the press has acted (stop)
   static constexpr uint8_t kLedBlink = 0x80;       // led_: the calibration was refused
+  static constexpr uint8_t kLedTicks = 0x7F;       // led_: ticks left to show the result
   enum class Job : uint8_t { None, Params, StreamDump };
   enum class CalSource : uint8_t { Default, Eeprom, Measured, Manual };
 
@@ -86,6 +88,8 @@ class App {
   void finish_cal_white();
   void finish_cal_black();
   void button_released(uint8_t held_ticks);
+  void stop_now();                 // the pilot stops and the motors coast now
+  void begin_cal(CalPhase phase);  // White, Black or BlackThenSave
   void show_cal_result(bool verified);
   void apply_settings();
   void put_other_copy(Text& t) const;

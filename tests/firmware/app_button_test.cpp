@@ -117,8 +117,82 @@ TEST_F(ButtonTest, PressWhileRunningStopsAtOnceAndTheReleaseDoesNothingMore) {
   EXPECT_TRUE(app.pilot().running()) << "one tick down could be a glitch";
   EXPECT_EQ(ticks(1, true), "# button: stop\n");
   EXPECT_FALSE(app.pilot().running());
-  EXPECT_EQ(ticks(30, true) + ticks(1, false), "") << "neither a calibration nor a go";
+  EXPECT_EQ(fake.motors, lm::kCoast) << "the motors coast now, not at the next tick";
+  const std::string held = ticks(30, true);
+  const std::string released = ticks(1, false);
+  EXPECT_EQ(held + released, "") << "neither a calibration nor a go";
   EXPECT_FALSE(app.pilot().running());
+}
+
+// `go` over the serial line while the button is already down: the press stops
+// it (and the release starts no calibration while running).
+TEST_F(ButtonTest, GoWhileTheButtonIsDownIsStoppedByThatPress) {
+  ticks(3, true);
+  for (char c : std::string("go\n")) app.on_byte(static_cast<uint8_t>(c));
+  app.poll();
+  ASSERT_TRUE(app.pilot().running());
+  EXPECT_EQ(ticks(1, true), "# button: stop\n");
+  EXPECT_FALSE(app.pilot().running());
+  EXPECT_EQ(ticks(1, false), "");
+}
+
+// The serial `stop` also lets the motors coast at once.
+TEST_F(ButtonTest, SerialStopCoastsTheMotorsAtOnce) {
+  press(25);
+  ticks(2, false, 400, 150);
+  ASSERT_FALSE(fake.motors == lm::kCoast) << "following";
+  for (char c : std::string("stop\n")) app.on_byte(static_cast<uint8_t>(c));
+  app.poll();
+  EXPECT_EQ(fake.motors, lm::kCoast);
+}
+
+// The LED changes once per tick, so the blink is counted in ticks: at 1000 ms
+// a refused result is on, off, on, off; a verified one is on for all four.
+TEST_F(ButtonTest, LedAtASlowTickStillTellsBlinkFromSteady) {
+  for (char c : std::string("set tick_ms 1000\n")) app.on_byte(static_cast<uint8_t>(c));
+  app.poll();
+  press(2);
+  ticks(10, false, 500, 500);
+  press(2, 520, 900);
+  ticks(10, false, 520, 900);  // refused
+  std::string seen;
+  for (int i = 0; i < 5; ++i) {
+    ticks(1, false);
+    seen += app.led_on() ? '1' : '0';
+  }
+  EXPECT_EQ(seen, "10100") << "3 of the 4 result ticks are left after the one that finished it";
+  press(2);
+  ticks(10, false, 120, 130);
+  press(2, 820, 790);
+  ticks(10, false, 820, 790);  // verified
+  seen.clear();
+  for (int i = 0; i < 5; ++i) {
+    ticks(1, false);
+    seen += app.led_on() ? '1' : '0';
+  }
+  EXPECT_EQ(seen, "11100");
+}
+
+TEST_F(ButtonTest, LedShowsAtMost127TicksAtAFastTick) {
+  for (char c : std::string("set tick_ms 10\n")) app.on_byte(static_cast<uint8_t>(c));
+  app.poll();
+  press(3);
+  ticks(10, false, 120, 130);
+  press(3, 820, 790);
+  ticks(10, false, 820, 790);
+  EXPECT_EQ(led_on_ticks(140), 126);
+}
+
+// A new calibration hides the last result: after a refused one, the LED is off
+// once the next white step is done, not still blinking.
+TEST_F(ButtonTest, NewCalibrationClearsTheLastResult) {
+  press(3);
+  ticks(10, false, 500, 500);
+  press(3, 520, 900);
+  ticks(10, false, 520, 900);  // refused: 40 ticks of blinking begin
+  ASSERT_EQ(press(3), "# button: cal white\n");
+  ticks(10, false, 120, 130);
+  EXPECT_EQ(led_on_ticks(30), 0);
 }
 
 TEST_F(ButtonTest, OneTickGlitchIsNoPress) {

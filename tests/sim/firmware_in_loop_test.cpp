@@ -206,13 +206,18 @@ TEST_F(FirmwareTest, ButtonCalibratesSavesAndStarts) {
   ASSERT_TRUE(board.wait_for("# eeprom: ok, settings loaded", 500, from));
   EXPECT_EQ(board.command("cal"), "OK cal l=122/818/470 r=132/777/454 src=eeprom");
 
+  // After the reset the button reads released again: a short press is short.
+  press_ms(200);
+  EXPECT_EQ(board.uart.find("# button: cal white", from).size(), 1u);
+  EXPECT_TRUE(board.uart.find("# button: go", from).empty());
+  board.run_ms(1000);
   board.ir.set_mv(kEdgeMv, kWhiteMv);
   press_ms(1200);
   EXPECT_EQ(board.uart.find("# button: go", from).size(), 1u);
   board.run_ms(200);
   EXPECT_GT(board.bridge.command().left + board.bridge.command().right, 0) << "running";
   board.button.set_down(true);
-  board.run_ms(150);
+  board.run_ms(110);  // two ticks down, and the motors stop with the second
   EXPECT_EQ(board.uart.find("# button: stop", from).size(), 1u);
   EXPECT_EQ(board.bridge.command().left, 0);
   EXPECT_EQ(board.bridge.command().right, 0);
