@@ -18,8 +18,8 @@ volatile uint16_t rx_overruns_;
 }  // namespace
 
 void uart_init() {
+  UCSR0A = _BV(U2X0);  // before UBRR0: simavr 1.6 works out the byte time when UBRR0 is written
   UBRR0 = 16;
-  UCSR0A = _BV(U2X0);
   UCSR0C = _BV(UCSZ01) | _BV(UCSZ00);                // 8N1
   UCSR0B = _BV(RXEN0) | _BV(TXEN0) | _BV(RXCIE0);
 }

@@ -244,6 +244,20 @@ TEST_F(FirmwareTest, StackKeepsAMarginOnTheDeepestPath) {
   EXPECT_GE(unused, 400) << status;
 }
 
+// The UART runs at 115 200 baud (U2X, UBRR 16: 93.5 us a byte as simavr frames
+// it), so the 1 092-byte `params` listing takes ~0.1 s, not twice that.
+TEST_F(FirmwareTest, SerialRunsAtTheConfiguredBaudRate) {
+  board.run_ms(100);
+  const size_t from = board.uart.lines().size();
+  const double t0 = now_ms();
+  board.uart.send("params");
+  ASSERT_TRUE(board.wait_for("# th_r=", 1000, from));
+  const double listing_ms = now_ms() - t0;
+  std::printf("params listing: %.1f ms\n", listing_ms);
+  EXPECT_GT(listing_ms, 95.0);
+  EXPECT_LT(listing_ms, 130.0);
+}
+
 TEST_F(FirmwareTest, CorruptedEepromFallsBackToDefaultsWithAMessage) {
   board.command("set base_pwm 99");
   board.command("save");
