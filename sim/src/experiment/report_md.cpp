@@ -2,6 +2,8 @@
 // closing sections. The paper's tables are in report_md_tables.cpp.
 #include "sim/experiment/report_md.h"
 
+#include <cmath>
+
 #include "sim/experiment/paper_values.h"
 #include "sim/experiment/report_md_util.h"
 
@@ -42,7 +44,7 @@ void header(Doc& d, const json& r) {
   d << "| protocol | " << (m.value("quick", false) ? "**quick** (a few trials per group: a smoke test, not results)" : "full (the paper's n)") << " |\n";
   d << "| wall time | " << duration(m["wall_time_s"].get<double>()) << " on " << m["jobs"].get<int>() << " worker processes; "
     << fixed(m.value("cpu_time_s", 0.0), 0) << " s of CPU (1-minute load average at the end: "
-    << fixed(m.value("load_average_1min", -1.0), 1) << ") |\n";
+    << fixed(m.value("load_average_1min", NAN), 1) << ") |\n";
   d << "| simulated | " << fixed(m["run"]["simulated_s"].get<double>() / 3600, 1) << " h of robot time |\n\n";
 }
 

@@ -331,8 +331,8 @@ void tracking_section(Doc& d, const json& r) {
   }
   d << "\n";
   const json& fg = at(t, {"tuned", "figure"});
-  if (fg.is_object()) {
-    const double p = num(fg, {"pid", "rmse_cm", "mean"}), o = num(fg, {"onoff", "rmse_cm", "mean"});
+  const double p = num(fg, {"pid", "rmse_cm", "mean"}), o = num(fg, {"onoff", "rmse_cm", "mean"});
+  if (std::isfinite(p) && std::isfinite(o)) {  // both controllers have a figure run
     const double tol = 0.05;  // cm: closer than this is the same figure at this n
     d << "On this short track the tuned PID's RMSE is "
       << (std::fabs(p - o) < tol ? "about the same as" : p < o ? "below" : "above") << " the on-off's (" << fixed(p, 2)

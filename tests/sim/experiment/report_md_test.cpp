@@ -109,6 +109,14 @@ TEST(ReportMdHeader, RunTableFromTheMeta) {
   EXPECT_TRUE(has(md, "The run recorded here used seed 7 and 2 processes"));
 }
 
+// A run that could not read the load average says nothing rather than "-1.0".
+TEST(ReportMdHeader, LoadAverageNotRecorded) {
+  json r = base();
+  r["meta"].erase("load_average_1min");
+  EXPECT_EQ(line(report(r), "| wall time |"),
+            "| wall time | 5 min 44 s on 2 worker processes; 683 s of CPU (1-minute load average at the end: -) |");
+}
+
 TEST(ReportMdHeader, QuickRunTuneTrialsAndAPathOutsideTheTree) {
   json r = base();
   r["meta"]["quick"] = true;
@@ -271,6 +279,14 @@ TEST(ReportMdTracking, PaperParagraphFromItsRuns) {
   const std::string t = section(report(base()), "## Table IV");
   EXPECT_TRUE(has(t, "**`paper`.** 0/50 PID and 0/50 on-off trials completed; the robots got 0.46 m (PID) and 0.29 m "
                      "(on-off) along the line and spent 5.1 % and 2.3 % of the run following it;"));
+}
+
+// No on-off figure run: no sentence comparing RMSEs with "-".
+TEST(ReportMdFigure, NoComparisonWithoutBothFigures) {
+  json r = base();
+  r["tracking"]["tuned"]["figure"]["onoff"]["rmse_cm"] = {{"n", 0}};
+  const std::string t = section(report(r), "## Table IV");
+  EXPECT_FALSE(has(t, "On this short track the tuned PID's RMSE is")) << t;
 }
 
 TEST(ReportMdFigure, RmseTableOnlyForConfigurationsWithAFigure) {
