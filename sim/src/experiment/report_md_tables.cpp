@@ -153,7 +153,7 @@ std::string error_trend(const json& rows) {
   for (size_t i = 1; i < e.size(); ++i) steady = steady && e[i] >= e[i - 1];
   if (steady) return "The error grows with speed as in the paper (" + all + " cm)";
   const bool top_higher = e.size() >= 2 && e.back() > e.front();
-  return std::string(top_higher ? "The error is higher at the top speeds than at PWM 100 but does not grow steadily"
+  return std::string(top_higher ? "The error is higher at PWM 200 than at PWM 100 but does not grow steadily"
                                 : "The error does not grow with speed") +
          " as in the paper (" + all + " cm at PWM 100 / 125 / 150 / 175 / 200)";
 }
@@ -393,27 +393,35 @@ void speed_section(Doc& d, const json& r) {
   d << "\n";
   d.figure("error_speed.png", "error and speed against base PWM");
   const json& t = at(s, {"tuned"});
-  if (t.is_array() && t.size() == 5) {
-    d << "**Default.** The straight-line speed follows the paper's table closely (" << mean(t[0]["straight_speed_m_s"])
-      << " / " << mean(t[2]["straight_speed_m_s"]) << " / " << mean(t[4]["straight_speed_m_s"])
+  const json& t100 = row_with(t, "pwm", 100);
+  const json& t150 = row_with(t, "pwm", 150);
+  const json& t175 = row_with(t, "pwm", 175);
+  const json& t200 = row_with(t, "pwm", 200);
+  if (t.is_array() && t.size() == 5 && t100.is_object() && t150.is_object() && t175.is_object() && t200.is_object()) {
+    d << "**Default.** The straight-line speed follows the paper's table closely (" << mean(t100["straight_speed_m_s"])
+      << " / " << mean(t150["straight_speed_m_s"]) << " / " << mean(t200["straight_speed_m_s"])
       << " m/s at PWM 100 / 150 / 200 against 0.25 / 0.40 / 0.55) because the motor model was fitted to that table; "
          "it falls short at the top because the turn slow-down and the PID's steering take speed even on the straight. "
-         "Over the whole course the robot is slower (" << mean(t[2]["course_speed_m_s"]) << " m/s at PWM 150): it slows "
+         "Over the whole course the robot is slower (" << mean(t150["course_speed_m_s"]) << " m/s at PWM 150): it slows "
          "down in every curve. " << error_trend(t);
-    const double c0 = num(t[0], {"completion"}, 0), c3 = num(t[3], {"completion"}, 0), c4 = num(t[4], {"completion"}, 0);
+    const double c0 = num(t100, {"completion"}, 0), c3 = num(t175, {"completion"}, 0), c4 = num(t200, {"completion"}, 0);
     if (c3 >= 1 && c4 >= 1) {
-      d << ", and every trial completed at PWM 175 (" << frac(t[3]) << ") and 200 (" << frac(t[4]) << ").\n\n";
+      d << ", and every trial completed at PWM 175 (" << frac(t175) << ") and 200 (" << frac(t200) << ").\n\n";
       return speed_paper(d, s);
     }
-    d << ", and completion " << (c3 < c0 || c4 < c0 ? "falls" : "is short of every trial") << ": " << frac(t[3])
-      << " at PWM 175 and " << frac(t[4]) << " at PWM 200. Where the failed trials lost the line for good: "
-      << failure_places(t[3]) << " at PWM 175; " << failure_places(t[4]) << " at PWM 200. At 0.45-0.55 m/s the 20 Hz loop sees the line move 2.2-2.8 cm between "
-         "two samples, nearly the sensor spacing, so a curve exit or a swing on the following straight can carry both "
-         "sensors past the tape. The paper reports its errors up to 0.55 m/s without saying whether every run finished; "
-         "the twin says that at the two highest speeds this sensor layout and loop rate do not reliably hold the line "
-         "with the shipped gains, which were chosen at PWM 150. A failed trial's error only counts the frames before "
-         "the failure, so the "
-         "error columns at 175 and 200 understate the difficulty.\n\n";
+    // Which of the two top speeds lost robots: the rest of the paragraph is about those.
+    const std::string failing = c3 < 1 && c4 < 1 ? "PWM 175 and 200" : c3 < 1 ? "PWM 175" : "PWM 200";
+    const bool both = c3 < 1 && c4 < 1;
+    d << ", and completion " << (c3 < c0 || c4 < c0 ? "falls" : "is short of every trial") << ": " << frac(t175)
+      << " at PWM 175 and " << frac(t200) << " at PWM 200. Where the failed trials lost the line for good: "
+      << failure_places(t175) << " at PWM 175; " << failure_places(t200) << " at PWM 200. At 0.45-0.55 m/s the 20 Hz "
+         "loop sees the line move 2.2-2.8 cm between two samples, nearly the sensor spacing, so a curve exit or a swing "
+         "on the following straight can carry both sensors past the tape. The paper reports its errors up to 0.55 m/s "
+         "without saying whether every run finished; the twin says that at "
+      << (both ? "the two highest speeds" : failing) << " this sensor layout and loop rate do not reliably hold the "
+         "line with the shipped gains, which were chosen at PWM 150. A failed trial's error only counts the frames "
+         "before the failure, so the error " << (both ? "columns at 175 and 200 understate" : "at " + failing + " understates")
+      << " the difficulty.\n\n";
   }
   speed_paper(d, s);
 }
@@ -657,7 +665,7 @@ void tune_section(Doc& d, const json& r) {
 }
 
 void ablation_section(Doc& d, const json& r) {
-  if (!r.contains("ablation")) return;
+  if (!r.contains("ablation") || !r["ablation"].is_array() || r["ablation"].empty()) return;
   d << "## Ablations: what each difference buys\n\n";
   d << "Each row changes one thing (or, for the `paper-*` chain, adds the fixes one by one to the paper as printed) "
        "and runs " << r["ablation"][0]["result"]["trials"].get<int>() << " robots - the same robots as the default's row "

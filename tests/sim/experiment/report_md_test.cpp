@@ -388,7 +388,7 @@ TEST(ReportMdSpeed, ErrorNotGrowingSteadily) {
   json r = base();
   r["speed"]["tuned"] = speed({0.52, 0.6, 0.54, 2.76, 1.47});
   const std::string s = section(report(r), "## Table V ");
-  EXPECT_TRUE(has(s, "The error is higher at the top speeds than at PWM 100 but does not grow steadily as in the paper "
+  EXPECT_TRUE(has(s, "The error is higher at PWM 200 than at PWM 100 but does not grow steadily as in the paper "
                      "(0.52 / 0.60 / 0.54 / 2.76 / 1.47 cm at PWM 100 / 125 / 150 / 175 / 200)"))
       << s;
   EXPECT_FALSE(has(s, "grows with speed as in the paper"));
@@ -433,7 +433,7 @@ TEST(ReportMdSpeed, ErrorFallingWithSpeedIsNotCalledHigherAtTheTop) {
   r["speed"]["tuned"] = speed({1.0, 0.9, 0.8, 0.7, 0.6});
   const std::string s = section(report(r), "## Table V ");
   EXPECT_TRUE(has(s, "The error does not grow with speed as in the paper (1.00 / 0.90 / 0.80 / 0.70 / 0.60 cm")) << s;
-  EXPECT_FALSE(has(s, "higher at the top speeds"));
+  EXPECT_FALSE(has(s, "higher at PWM 200"));
 }
 
 TEST(ReportMdSpeed, EveryTrialCompletedSaysSoAndNothingAboutFailures) {
@@ -443,6 +443,26 @@ TEST(ReportMdSpeed, EveryTrialCompletedSaysSoAndNothingAboutFailures) {
   EXPECT_TRUE(has(s, ", and every trial completed at PWM 175 (40/40) and 200 (40/40).\n")) << s;
   EXPECT_FALSE(has(s, "completion falls"));
   EXPECT_FALSE(has(s, "failed trials"));
+}
+
+// Only PWM 200 lost robots: the paragraph says so, not "the two highest speeds".
+TEST(ReportMdSpeed, OnlyTheTopSpeedFailing) {
+  json r = base();
+  r["speed"]["tuned"] = speed({0.52, 0.6, 0.6, 0.7, 0.9}, 40, 30);
+  const std::string s = section(report(r), "## Table V ");
+  EXPECT_TRUE(has(s, "the twin says that at PWM 200 this sensor layout")) << s;
+  EXPECT_TRUE(has(s, "so the error at PWM 200 understates the difficulty.")) << s;
+  EXPECT_FALSE(has(s, "the two highest speeds"));
+}
+
+// The paragraph reads each speed's own row, whatever the order.
+TEST(ReportMdSpeed, ParagraphReadsRowsByPwm) {
+  json r = base();
+  json rows = speed({0.52, 0.6, 0.6, 0.7, 0.9});
+  r["speed"]["tuned"] = json::array({rows[4], rows[3], rows[2], rows[1], rows[0]});
+  const std::string s = section(report(r), "## Table V ");
+  EXPECT_TRUE(has(s, "(0.24 / 0.36 / 0.49 m/s at PWM 100 / 150 / 200")) << s;
+  EXPECT_TRUE(has(s, "38/40 at PWM 175 and 30/40 at PWM 200")) << s;
 }
 
 // Twin rows go under the paper's row for their own PWM, whatever the array's order or gaps.
