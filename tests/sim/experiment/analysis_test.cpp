@@ -1,6 +1,7 @@
 #include "sim/experiment/analysis.h"
 
 #include <gtest/gtest.h>
+#include "trial_fixtures.h"
 
 namespace {
 
@@ -114,20 +115,7 @@ TEST(ExperimentAnalysis, PowerWeightsThePapersCurrents) {
 }
 
 TEST(ExperimentAnalysis, FsmIntervalsAndSuccess) {
-  std::vector<TrialRecord> enc(2);
-  for (TrialRecord& t : enc) {
-    t.events.detect_s = 5.0;
-    t.events.avoid_s = 5.1;
-    t.events.reverse_s = 6.1;
-    t.events.recover_s = 8.0;
-    t.events.reacquire_s = 9.0;
-    t.threshold_cross_s = 4.85;
-    t.stop_gap_cm = 12;
-    t.obstacle_avoided = true;
-    t.completed = true;
-  }
-  enc[1].collisions = 1;
-  enc[1].obstacle_avoided = false;
+  const std::vector<TrialRecord> enc = lmsim::experiment::test::two_encounters();
   std::vector<TrialRecord> loss(1);
   loss[0].events.search_s = 3;
   loss[0].events.found_s = 3.4;

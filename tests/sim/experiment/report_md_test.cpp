@@ -9,6 +9,7 @@
 
 #include "sim/experiment/analysis.h"
 #include "results_fixtures.h"
+#include "trial_fixtures.h"
 
 namespace {
 
@@ -635,19 +636,7 @@ TEST(ReportMdFsm, ParagraphsPerConfigurationPresent) {
 }
 
 TEST(ReportMdFsm, ReadsWhatTheAnalysisWrites) {
-  std::vector<TrialRecord> enc(2);
-  for (TrialRecord& t : enc) {
-    t.events.detect_s = 5.0;
-    t.events.avoid_s = 5.1;
-    t.events.reverse_s = 6.1;
-    t.events.recover_s = 8.0;
-    t.events.reacquire_s = 9.0;
-    t.threshold_cross_s = 4.85;
-    t.stop_gap_cm = 12;
-    t.obstacle_avoided = true;
-  }
-  enc[1].collisions = 1;
-  enc[1].obstacle_avoided = false;
+  const std::vector<TrialRecord> enc = lmsim::experiment::test::two_encounters();
   json r = base();
   r["fsm"]["tuned"] = analyze_fsm(enc, {});
   const std::string f = section(report(r), "## Table VII ");

@@ -1,0 +1,30 @@
+// Hand-made trial records shared by the analysis and report tests.
+#pragma once
+#include <vector>
+
+#include "sim/experiment/trial.h"
+
+namespace lmsim::experiment::test {
+
+// Two box encounters with the same timeline (detect 5.0 s, avoid 5.1, reverse
+// 6.1, recover 8.0, back on the line 9.0; sonar within the threshold at
+// 4.85 s, stopped 12 cm short); the second touched the box and did not get past.
+inline std::vector<TrialRecord> two_encounters() {
+  std::vector<TrialRecord> enc(2);
+  for (TrialRecord& t : enc) {
+    t.events.detect_s = 5.0;
+    t.events.avoid_s = 5.1;
+    t.events.reverse_s = 6.1;
+    t.events.recover_s = 8.0;
+    t.events.reacquire_s = 9.0;
+    t.threshold_cross_s = 4.85;
+    t.stop_gap_cm = 12;
+    t.obstacle_avoided = true;
+    t.completed = true;
+  }
+  enc[1].collisions = 1;
+  enc[1].obstacle_avoided = false;
+  return enc;
+}
+
+}  // namespace lmsim::experiment::test
