@@ -137,7 +137,7 @@ void App::poll() {
     send(t);
   }
   // A listing in progress goes out whole first: a reply between its lines
-  // would break a log's parameter block (a command waits <= ~0.15 s).
+  // would break a log's parameter block (a command waits <= ~0.1 s).
   if (line_kind_ != LineReader::Result::None && job_ == Job::None && board::serial_room() >= kRunRoom) {
     run_line();
     line_kind_ = LineReader::Result::None;
@@ -557,7 +557,6 @@ bool App::led_on() const {
 
 MotorCommand App::tick(uint32_t now_ms, const uint16_t* left, const uint16_t* right, uint8_t n,
                        const EchoSample* echoes, uint8_t n_echoes) {
-  now_ms_ = now_ms;
   if (led_ & kLedTicks) --led_;  // keeps kLedBlink
   if (cal_phase_ != CalPhase::Idle) {
     const bool white = cal_phase_ == CalPhase::White;

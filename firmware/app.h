@@ -120,7 +120,6 @@ class App {
   RecordSlot slot_{};       // the EEPROM copy in use; a save writes the other one
   uint8_t saving_copy_{};   // the copy being written
   RecordEncoder encoder_{};
-  uint32_t now_ms_{};
 };
 
 }  // namespace lm

@@ -53,7 +53,7 @@ void control_tick() {
 
   // Writes the motors (board::motors_write) before it prints telemetry.
   app.tick(hal::millis(), hal::adc_samples(0), hal::adc_samples(1), app.samples_per_tick(), echoes, n_echo);
-  // After the tick, so its notes never delay the motors; a press acts on the next tick.
+  // After the tick, so its notes never delay the motors (a stop writes them itself).
   app.button(hal::button_down());
   hal::busy_led(app.led_on());  // off (the tick's work is done) unless it shows a calibration
   lm::work_meter.record(hal::micros() - start_us);
