@@ -12,20 +12,7 @@ using namespace lmsim::experiment;
 // p-value, Simpson integration of the Student t density.
 
 std::vector<TrialRecord> course(const std::vector<double>& means, bool completed = true) {
-  std::vector<TrialRecord> r;
-  for (double m : means) {
-    TrialRecord t;
-    t.completed = completed;
-    t.error_frames = 1000;
-    t.error_mean_cm = m;
-    t.error_rmse_cm = m;
-    t.error_max_cm = 2 * m;
-    t.progress_cm = 1810;
-    t.run_time_s = 50;
-    t.follow_s = 50;
-    r.push_back(t);
-  }
-  return r;
+  return lmsim::experiment::test::course_trials(means, completed);
 }
 
 TEST(ExperimentAnalysis, TrackingTableAgainstKnownValues) {

@@ -221,19 +221,9 @@ TEST(ReportMdTracking, WelchRowsWithPValueFormatting) {
 }
 
 TEST(ReportMdTracking, ReadsWhatTheAnalysisWrites) {
-  auto course = [](const std::vector<double>& means) {
-    std::vector<TrialRecord> r;
-    for (double m : means) {
-      TrialRecord t;
-      t.completed = true;
-      t.error_frames = 100;
-      t.error_mean_cm = m;
-      r.push_back(t);
-    }
-    return r;
-  };
+  using lmsim::experiment::test::course_trials;
   json r = base();
-  r["tracking"]["tuned"] = analyze_tracking(course({1, 2, 3, 4}), course({3, 4, 5, 6}));
+  r["tracking"]["tuned"] = analyze_tracking(course_trials({1, 2, 3, 4}), course_trials({3, 4, 5, 6}));
   const std::string t = section(report(r), "## Table IV");
   // mean 2.5, SD 1.291, CI 2.5 +- 3.1824 * 1.291 / 2; Welch t 2.19, df 6, p 0.0355, d 1.549
   EXPECT_TRUE(has(t, "| twin `tuned` | PID | 4/4 | 2.50 | 1.29 | 1.00 | 4.00 | [0.45, 4.55] |\n")) << t;
