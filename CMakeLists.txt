@@ -42,6 +42,7 @@ else()
   enable_testing()
 endif()
 
+add_subdirectory(contract)
 add_subdirectory(core)
 add_subdirectory(firmware)
 if(LM_AVR)

@@ -16,7 +16,7 @@ set(LM_CORE_SOURCES
 function(lm_add_core name)
   add_library(${name} STATIC ${LM_CORE_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/include)
-  target_link_libraries(${name} PRIVATE lm_warnings)
+  target_link_libraries(${name} PUBLIC lm_contract PRIVATE lm_warnings)
   # The PID's float must round as on the AVR: no a*b+c fused into one FMA.
   target_compile_options(${name} PRIVATE -ffp-contract=off)
 endfunction()

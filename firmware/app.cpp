@@ -575,7 +575,7 @@ MotorCommand App::tick(uint32_t now_ms, const uint16_t* left, const uint16_t* ri
   if (streaming_) {
     char buf[112];
     Text t(buf, sizeof buf);
-    telemetry_row(t, now_ms, n ? left[n - 1] : 0, n ? right[n - 1] : 0, out, echoes, n_echoes);
+    telemetry_row(t, now_ms, n ? left[n - 1] : 0, n ? right[n - 1] : 0, out, echoes, n_echoes, pilot_.speed_cm_s());
     // A row that can never fit the ring (several 5-digit echoes in one tick)
     // is written in pieces, ending this tick ~10 ms later (the motors are
     // already written), rather than never.

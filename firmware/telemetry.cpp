@@ -50,7 +50,7 @@ uint8_t duty(int16_t pwm, bool brake) {
 void telemetry_header(Text& out) { out.put_flash(kHeader); }
 
 void telemetry_row(Text& out, uint32_t t_ms, uint16_t raw_l, uint16_t raw_r, const PilotOutputs& p,
-                   const EchoSample* echoes, uint8_t echo_count) {
+                   const EchoSample* echoes, uint8_t echo_count, uint16_t speed_cm_s) {
   out.put_u32(t_ms).put(',').put_u32(raw_l).put(',').put_u32(raw_r).put(',');
   out.put_u32(p.left_filtered).put(',').put_u32(p.right_filtered).put(',');
   if (echo_count == 0) out.put('-');
@@ -59,7 +59,13 @@ void telemetry_row(Text& out, uint32_t t_ms, uint16_t raw_l, uint16_t raw_r, con
     put_echo(out, echoes[i]);
   }
   out.put(',');
-  put_range(out, p.range);
+  // The distance of each of those pings as the firmware converted it (the
+  // latest one, kept, when none ended this tick).
+  if (echo_count == 0) put_range(out, p.range);
+  for (uint8_t i = 0; i < echo_count; ++i) {
+    if (i) out.put(';');
+    put_range(out, echo_to_range(echoes[i], speed_cm_s));
+  }
   out.put(',').put_flash(state_flash_name(p.state, p.running));
   out.put(',').put(p.line.seen ? '1' : '0');
   out.put(',').put_i32(p.line.error_permille).put(',').put_i32(p.u_pwm);

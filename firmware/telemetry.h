@@ -8,7 +8,8 @@
 //   filt_l/r  5-sample median the controller used
 //   echo_us   echo widths of the pings that ended since the previous row,
 //             ';'-separated; '-' none ended; 'none' no echo; 'noresp'; 'stuck'
-//   dist_mm   latest distance: mm, '<20', '>4000', 'none', 'fault'
+//   dist_mm   distance of each of those pings, ';'-separated in the same order
+//             (the latest, kept, when none ended): mm, '<20', '>4000', 'none', 'fault'
 //   state     FOLLOW DETECT AVOID RECOVER SEARCH, or IDLE when stopped
 //   seen      1 when the line is seen (or tracked between the sensors)
 //   err       line error in permille (+ = line to the left)
@@ -28,6 +29,6 @@ namespace lm {
 
 void telemetry_header(Text& out);
 void telemetry_row(Text& out, uint32_t t_ms, uint16_t raw_l, uint16_t raw_r, const PilotOutputs& p,
-                   const EchoSample* echoes, uint8_t echo_count);
+                   const EchoSample* echoes, uint8_t echo_count, uint16_t speed_cm_s);
 
 }  // namespace lm

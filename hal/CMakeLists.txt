@@ -10,4 +10,4 @@ add_library(lm_hal STATIC
   src/uart.cpp
   src/ultrasonic.cpp)
 target_include_directories(lm_hal PUBLIC include)
-target_link_libraries(lm_hal PUBLIC lm_avr_mcu PRIVATE lm_warnings)
+target_link_libraries(lm_hal PUBLIC lm_avr_mcu lm_contract PRIVATE lm_warnings)

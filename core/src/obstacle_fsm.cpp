@@ -4,17 +4,6 @@
 
 namespace lm {
 
-const char* state_name(State s) {
-  switch (s) {
-    case State::Follow: return "FOLLOW";
-    case State::Detect: return "DETECT";
-    case State::Avoid: return "AVOID";
-    case State::Recover: return "RECOVER";
-    case State::Search: return "SEARCH";
-  }
-  return "?";
-}
-
 const char* avoid_phase_name(AvoidPhase p) {
   switch (p) {
     case AvoidPhase::Stop: return "stop";

@@ -89,8 +89,14 @@ bool parse_telemetry_row(const std::string& line_in, TelemetryRow* row, std::str
     }
   }
   r.dist = f[6];
-  if (!(f[6] == "<20" || f[6] == ">4000" || f[6] == "none" || f[6] == "fault" || to_long(f[6], 0, 4000, &v)))
-    return fail(7, "dist_mm '" + f[6] + "' is not mm, <20, >4000, none or fault");
+  for (const std::string& d : split(f[6], ';')) {
+    if (!(d == "<20" || d == ">4000" || d == "none" || d == "fault" || to_long(d, 0, 4000, &v)))
+      return fail(7, "dist_mm '" + d + "' is not mm, <20, >4000, none or fault");
+    r.dists.push_back(d);
+  }
+  if (!r.echoes.empty() && r.dists.size() != r.echoes.size() && r.dists.size() != 1)
+    return fail(7, "dist_mm has " + std::to_string(r.dists.size()) + " distances for " +
+                       std::to_string(r.echoes.size()) + " echoes");
   if (!valid_state(f[7])) return fail(8, "unknown state '" + f[7] + "'");
   r.state = f[7];
   if (f[8] != "0" && f[8] != "1") return fail(9, "seen must be 0 or 1");

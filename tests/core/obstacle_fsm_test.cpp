@@ -260,8 +260,8 @@ TEST(ObstacleFsm, DurationsScaleWithTickPeriod) {
 }
 
 TEST(ObstacleFsm, StateNames) {
-  EXPECT_STREQ(lm::state_name(State::Follow), "FOLLOW");
-  EXPECT_STREQ(lm::state_name(State::Search), "SEARCH");
+  EXPECT_STREQ(lm::state_text(State::Follow), "FOLLOW");
+  EXPECT_STREQ(lm::state_text(State::Search), "SEARCH");
 }
 
 // Property: whatever the inputs and configuration, every command is within -255..255.

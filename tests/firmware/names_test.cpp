@@ -48,7 +48,7 @@ TEST(Names, LoadResults) {
 // The core's own names (for host tools) and the firmware's flash copies agree.
 TEST(Names, StateNamesMatchTheCore) {
   for (lm::State s : {lm::State::Follow, lm::State::Detect, lm::State::Avoid, lm::State::Recover, lm::State::Search})
-    EXPECT_STREQ(lm::state_flash_name(s, true), lm::state_name(s));
+    EXPECT_STREQ(lm::state_flash_name(s, true), lm::state_text(s));
   for (lm::CalStatus s : {lm::CalStatus::Ok, lm::CalStatus::TooFewSamples, lm::CalStatus::Noisy,
                           lm::CalStatus::LowContrast, lm::CalStatus::Inverted})
     EXPECT_STREQ(lm::cal_status_flash_name(s), lm::cal_status_name(s));

@@ -35,7 +35,7 @@ std::string row(const lm::PilotOutputs& p, const std::vector<lm::EchoSample>& ec
                 uint32_t t_ms = 2450, uint16_t raw_l = 415, uint16_t raw_r = 158) {
   char buf[112];
   lm::Text t(buf, sizeof buf);
-  lm::telemetry_row(t, t_ms, raw_l, raw_r, p, echoes.data(), static_cast<uint8_t>(echoes.size()));
+  lm::telemetry_row(t, t_ms, raw_l, raw_r, p, echoes.data(), static_cast<uint8_t>(echoes.size()), 34321);
   EXPECT_FALSE(t.overflowed());
   return std::string(t.c_str(), t.size());
 }
@@ -100,6 +100,17 @@ TEST(Telemetry, DistanceCellNamesEveryRangeStatus) {
     p.range = c.range;
     EXPECT_EQ(split(row(p))[6], c.cell);
   }
+}
+
+TEST(Telemetry, DistanceCellGivesEachPingOfTheTickAsTheFirmwareConvertsIt) {
+  // 34321 cm/s (20 degC): 1166 us -> 200 mm; 100 us -> < 2 cm; no echo; stuck.
+  const std::vector<lm::EchoSample> echoes = {{lm::EchoStatus::Ok, 1166},
+                                              {lm::EchoStatus::Ok, 100},
+                                              {lm::EchoStatus::NoEcho, 0},
+                                              {lm::EchoStatus::StuckHigh, 0}};
+  EXPECT_EQ(split(row(following(), {echoes[0]}))[6], "200");
+  EXPECT_EQ(split(row(following(), {echoes[0], echoes[1], echoes[2]}))[6], "200;<20;none");
+  EXPECT_EQ(split(row(following(), {echoes[3]}))[6], "fault");
 }
 
 TEST(Telemetry, StateCellIsIdleWhenStopped) {
@@ -173,7 +184,7 @@ TEST(Telemetry, WidestRowFitsTheTicksBuffer) {
   p.command = {-255, -255, false};
   const std::vector<lm::EchoSample> echoes(3, lm::EchoSample{lm::EchoStatus::Ok, 25000});
   const std::string r = row(p, echoes, 4294967295u, 1023, 1023);
-  EXPECT_EQ(r, "4294967295,1023,1023,1023,1023,25000;25000;25000,4000,RECOVER,1,-1000,-255,255,255,RR\n");
+  EXPECT_EQ(r, "4294967295,1023,1023,1023,1023,25000;25000;25000,>4000;>4000;>4000,RECOVER,1,-1000,-255,255,255,RR\n");
   EXPECT_LT(r.size() + 1, 112u);
 }
 

@@ -33,13 +33,13 @@
 #pragma once
 #include <stdint.h>
 
+#include "contract/states.h"
 #include "core/config.h"
 #include "core/motor_command.h"
 
 namespace lm {
 
-enum class State : uint8_t { Follow = 0, Detect, Avoid, Recover, Search };
-const char* state_name(State s);
+// lm::State and its printed names: contract/states.h.
 
 enum class AvoidPhase : uint8_t { Stop = 0, Reverse, Turn, Forward, Return, Pass, Done };
 const char* avoid_phase_name(AvoidPhase p);

@@ -66,6 +66,7 @@ class Pilot {
   const Calibration& calibration() const { return *cal_; }
   const ObstacleFsm& fsm() const { return fsm_; }
   uint8_t obstacle_streak() const { return debounce_.streak(); }
+  uint16_t speed_cm_s() const { return speed_cm_s_; }  // speed of sound at temp_c
 
  private:
   int16_t control(int16_t error_permille, bool reset, bool reacquired);

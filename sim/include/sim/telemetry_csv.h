@@ -26,7 +26,8 @@ struct TelemetryRow {
   uint32_t t_ms = 0;
   uint16_t raw_l = 0, raw_r = 0, filt_l = 0, filt_r = 0;
   std::vector<EchoField> echoes;  // pings that ended since the previous row
-  std::string dist;               // as printed: mm, "<20", ">4000", "none", "fault"
+  std::string dist;               // as printed: mm, "<20", ">4000", "none", "fault"; ';' between pings
+  std::vector<std::string> dists; // dist split per ping (one per echo; older logs: the latest only)
   std::string state;              // FOLLOW .. SEARCH, IDLE
   bool seen = false;
   int err = 0, u = 0;
