@@ -14,6 +14,19 @@ if(LM_AVR)
   add_executable(linemaster main.cpp board_avr.cpp)
   target_link_libraries(linemaster PRIVATE lm_app lm_hal lm_avr_mcu lm_warnings)
   lm_avr_firmware(linemaster FLASH_BUDGET 24576 RAM_BUDGET 512)
+
+  # The same firmware with another tuned default (obstacle_mm 300, not 250): the
+  # simulator's tests run it to check that lmsim reports what the ELF under test
+  # does, not what the source tree says.
+  lm_add_core(lm_core_variant)
+  target_link_libraries(lm_core_variant PUBLIC lm_avr_mcu)
+  target_compile_definitions(lm_core_variant PRIVATE LM_TUNED_OBSTACLE_MM=300)
+  add_library(lm_app_variant STATIC ${LM_APP_SOURCES})
+  target_include_directories(lm_app_variant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(lm_app_variant PUBLIC lm_core_variant lm_progmem lm_avr_mcu PRIVATE lm_warnings)
+  add_executable(linemaster_variant main.cpp board_avr.cpp)
+  target_link_libraries(linemaster_variant PRIVATE lm_app_variant lm_hal lm_avr_mcu lm_warnings)
+  set_target_properties(linemaster_variant PROPERTIES SUFFIX ".elf" RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 else()
   add_library(lm_app_sanitized STATIC ${LM_APP_SOURCES})
   target_include_directories(lm_app_sanitized PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

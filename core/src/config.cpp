@@ -1,5 +1,11 @@
 #include "core/config.h"
 
+// Only for the test firmware linemaster_variant.elf (firmware/CMakeLists.txt),
+// which checks that lmsim reports the defaults of the ELF it runs.
+#ifndef LM_TUNED_OBSTACLE_MM
+#define LM_TUNED_OBSTACLE_MM 250
+#endif
+
 namespace lm {
 
 Config paper_config() {
@@ -56,7 +62,7 @@ Config tuned_config() {
   c.kd_milli = 10000;             // 0.55 vs 0.74 cm mean error at kd 5 (12 twin trials, PWM 150); 15 or 20 worse
   c.conditional_integration = 1;
   c.turn_slowdown_pct = 60;       // slow down in tight turns: 48/48 twin runs complete (sweep 40..100)
-  c.obstacle_mm = 250;            // stop margin: 5 samples at 0.4 m/s take 10 cm
+  c.obstacle_mm = LM_TUNED_OBSTACLE_MM;  // 250: stop margin: 5 samples at 0.4 m/s take 10 cm
   c.echo_forgive = 1;             // a swinging robot loses a 10 cm box from the cone for a ping
   c.avoid_forward_ms = 900;       // ~22 cm aside: clears a 10 cm box with a 15 cm chassis
   c.avoid_return_ms = 1000;       // turn back parallel to the line...
