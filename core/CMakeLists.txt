@@ -1,7 +1,6 @@
 # core: portable logic, compiled for the ATmega328P and for the host.
 set(LM_CORE_SOURCES
   src/calibration.cpp
-  src/config.cpp
   src/fixed_point.cpp
   src/line_estimator.cpp
   src/motor_command.cpp
@@ -13,9 +12,6 @@ set(LM_CORE_SOURCES
 
 # lm_core_<flavour>(name): one library per flavour so host unit tests can be
 # sanitized while the simulator links an optimised copy.
-# Callable from other folders (firmware/ builds a variant): sources by absolute path.
-list(TRANSFORM LM_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-set(LM_CORE_SOURCES ${LM_CORE_SOURCES} CACHE INTERNAL "core sources")
 function(lm_add_core name)
   add_library(${name} STATIC ${LM_CORE_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/include)

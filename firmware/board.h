@@ -16,7 +16,10 @@ constexpr uint8_t kSerialWriteMax = 79;               // longest n serial_write 
 // ~n * 87 us); false only if the UART stops draining.
 bool serial_write_wait(const char* s, uint8_t n);
 void eeprom_read(uint16_t addr, uint8_t* dst, uint16_t n);
-bool eeprom_write(uint16_t addr, uint16_t n, uint8_t (*next_byte)(uint16_t));  // background
+// Background write of n bytes from addr; byte i comes from next_byte(context),
+// called once per byte in order (from an interrupt on the AVR).
+using EepromSource = uint8_t (*)(void* context);
+bool eeprom_write(uint16_t addr, uint16_t n, EepromSource next_byte, void* context);
 bool eeprom_busy();
 void apply_periods(uint16_t tick_ms, uint16_t ping_ms);
 // The tick's motor command, written as soon as it is known: before the tick

@@ -33,8 +33,8 @@ bool serial_write_wait(const char* s, uint8_t n) {
   return true;
 }
 void eeprom_read(uint16_t addr, uint8_t* dst, uint16_t n) { hal::eeprom_read(addr, dst, n); }
-bool eeprom_write(uint16_t addr, uint16_t n, uint8_t (*next_byte)(uint16_t)) {
-  return hal::eeprom_write_async(addr, n, next_byte);
+bool eeprom_write(uint16_t addr, uint16_t n, EepromSource next_byte, void* context) {
+  return hal::eeprom_write_async(addr, n, next_byte, context);
 }
 bool eeprom_busy() { return hal::eeprom_busy(); }
 

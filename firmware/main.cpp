@@ -1,6 +1,8 @@
-// LineMaster firmware for the Arduino Nano (ATmega328P, 16 MHz): the only file
-// that joins hal/ and core/. Once per tick: read sensors -> step the core ->
-// write the motors. Between ticks the CPU sleeps (idle) and serves the UART.
+// LineMaster firmware for the Arduino Nano (ATmega328P, 16 MHz): main() sets up
+// the hal and runs the loop; lm::App (app.h) is the behaviour, reaching the
+// board through board.h (board_avr.cpp). Once per tick: read sensors -> step
+// the core -> write the motors. Between ticks the CPU sleeps (idle) and serves
+// the UART.
 #include <avr/interrupt.h>
 
 #include "app.h"

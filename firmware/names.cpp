@@ -1,43 +1,24 @@
 #include "names.h"
 
 #include "hal/progmem.h"
+#include "text.h"
 
 namespace lm {
+namespace {
+
+LM_FLASH_STRING(kRunStates, LM_RUN_STATE_NAMES);
+// In enum order (core/calibration.h, record.h).
+LM_FLASH_STRING(kCalStatus, "ok\0too-few-samples\0noisy\0low-contrast\0inverted");
+LM_FLASH_STRING(kLoadResults, "ok\0empty\0bad-magic\0bad-version\0bad-length\0bad-crc\0bad-value");
+
+}  // namespace
 
 const char* state_flash_name(State s, bool running) {
-  if (!running) return LM_F("IDLE");
-  switch (s) {
-    case State::Follow: return LM_F("FOLLOW");
-    case State::Detect: return LM_F("DETECT");
-    case State::Avoid: return LM_F("AVOID");
-    case State::Recover: return LM_F("RECOVER");
-    case State::Search: return LM_F("SEARCH");
-  }
-  return LM_F("?");
+  return flash_string_at(kRunStates, static_cast<uint8_t>(run_state(s, running)), kRunStateCount);
 }
 
-const char* cal_status_flash_name(CalStatus s) {
-  switch (s) {
-    case CalStatus::Ok: return LM_F("ok");
-    case CalStatus::TooFewSamples: return LM_F("too-few-samples");
-    case CalStatus::Noisy: return LM_F("noisy");
-    case CalStatus::LowContrast: return LM_F("low-contrast");
-    case CalStatus::Inverted: return LM_F("inverted");
-  }
-  return LM_F("?");
-}
+const char* cal_status_flash_name(CalStatus s) { return flash_string_at(kCalStatus, static_cast<uint8_t>(s), 5); }
 
-const char* load_result_flash_name(LoadResult r) {
-  switch (r) {
-    case LoadResult::Ok: return LM_F("ok");
-    case LoadResult::Empty: return LM_F("empty");
-    case LoadResult::BadMagic: return LM_F("bad-magic");
-    case LoadResult::BadVersion: return LM_F("bad-version");
-    case LoadResult::BadLength: return LM_F("bad-length");
-    case LoadResult::BadCrc: return LM_F("bad-crc");
-    case LoadResult::BadValue: return LM_F("bad-value");
-  }
-  return LM_F("?");
-}
+const char* load_result_flash_name(LoadResult r) { return flash_string_at(kLoadResults, static_cast<uint8_t>(r), 7); }
 
 }  // namespace lm

@@ -1,8 +1,8 @@
-// Names the firmware prints, as flash strings (the core's *_name() functions
-// return ordinary strings, which on the AVR would be copied into SRAM).
+// Names the firmware prints, as flash strings: the run states from
+// contract/states.h, calibration and EEPROM results.
 #pragma once
+#include "contract/states.h"
 #include "core/calibration.h"
-#include "core/obstacle_fsm.h"
 #include "record.h"
 
 namespace lm {

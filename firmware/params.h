@@ -1,6 +1,7 @@
 // The parameter table behind `get`, `set`, `params` and the EEPROM record:
-// every field of lm::Settings with its serial name, type, unit and range, in
-// flash. docs/serial.md lists the same table for users.
+// every field of lm::Settings with its type, unit scale and range, in flash,
+// in the order of the names in contract/params.h (docs/serial.md lists the
+// same table for users).
 //
 //   int8_t i = lm::param_find("kp");
 //   lm::SetResult r = lm::param_set_text(settings, i, "5.2");   // kp_milli = 5200
@@ -25,7 +26,6 @@ enum class ParamType : uint8_t {
 enum class EnumId : uint8_t { None = 0, LineMode, Controller, Turn };
 
 struct ParamInfo {
-  char name[12];
   uint8_t offset;    // into Settings
   ParamType type;
   EnumId enum_id;
@@ -33,18 +33,19 @@ struct ParamInfo {
   int16_t max;
 };
 
-enum class SetResult : uint8_t { Ok = 0, UnknownName, BadValue, OutOfRange };
+enum class SetResult : uint8_t { Ok = 0, UnknownName, BadValue, OutOfRange, TooManyDecimals };
 
 uint8_t param_count();
 int8_t param_find(const char* name);         // -1 when unknown
 void param_info(uint8_t index, ParamInfo* out);
+const char* param_flash_name(uint8_t index);  // in flash
 uint8_t param_width(ParamType type);          // bytes in the EEPROM record
+uint8_t param_decimals(ParamType type);       // 3 (Milli32), 1 (Deci16), else 0
 int32_t param_get_raw(const Settings& s, uint8_t index);
 bool param_in_range(const ParamInfo& info, int32_t raw);
 bool param_set_raw(Settings& s, uint8_t index, int32_t raw);  // false (unchanged) if out of range
 SetResult param_set_text(Settings& s, uint8_t index, const char* text);
 void param_format(Text& out, const Settings& s, uint8_t index);        // "name=value"
-void param_format_value(Text& out, const ParamInfo& info, int32_t raw);
-void param_format_range(Text& out, const ParamInfo& info);             // "0..1000" / "pid|onoff"
+void param_format_range(Text& out, uint8_t index);                     // "0..1000" / "pid|onoff"
 
 }  // namespace lm

@@ -1,6 +1,11 @@
 // Everything the firmware keeps across resets: the core configuration and the
 // sensor calibration. One instance lives in the application; the pilot reads
-// it through a pointer, so there is a single copy in SRAM.
+// it through a pointer, so there is a single copy in SRAM. The presets are
+// copied in place from flash images (settings.cpp), never built on the stack.
+//
+//   lm::Settings s;
+//   lm::load_defaults(&s);              // tuned configuration, built-in calibration
+//   lm::load_preset(&s.config, true);   // the paper's configuration
 #pragma once
 #include "core/calibration.h"
 #include "core/config.h"
@@ -12,6 +17,10 @@ struct Settings {
   Calibration cal;
 };
 
-inline Settings default_settings() { return Settings{tuned_config(), default_calibration()}; }
+constexpr Settings default_settings() { return Settings{tuned_config(), default_calibration()}; }
+
+void load_defaults(Settings* s);
+void load_preset(Config* c, bool paper);
+void load_default_calibration(Calibration* c);
 
 }  // namespace lm

@@ -89,9 +89,34 @@ Text& Text::put_hex8(uint8_t v) {
 }
 
 Text& Text::put_hex16(uint16_t v) {
-  for (int8_t shift = 12; shift >= 0; shift -= 4) {
-    const uint8_t nib = (v >> shift) & 0xF;
-    put(static_cast<char>(nib < 10 ? '0' + nib : 'A' + nib - 10));
+  put_hex8(static_cast<uint8_t>(v >> 8));
+  return put_hex8(static_cast<uint8_t>(v));
+}
+
+Text& Text::format(const char* f, Arg a, Arg b, Arg c, Arg d) {
+  const Arg args[4] = {a, b, c, d};
+  uint8_t next = 0;
+  for (char ch; (ch = static_cast<char>(lm_flash_byte(f++))) != '\0';) {
+    if (ch != '%') {
+      put(ch);
+      continue;
+    }
+    ch = static_cast<char>(lm_flash_byte(f++));
+    const Arg v = next < 4 ? args[next] : 0;
+    ++next;
+    switch (ch) {
+      case 'u': put_u32(static_cast<uint16_t>(v)); break;
+      case 'd': put_i32(static_cast<int16_t>(v)); break;
+      case '1': put_fixed(static_cast<int16_t>(v), 1); break;
+      case 'x': put_hex16(static_cast<uint16_t>(v)); break;
+      case 'h': put_hex8(static_cast<uint8_t>(v)); break;
+      case 's': put_flash(reinterpret_cast<const char*>(v)); break;
+      case 'r': put(reinterpret_cast<const char*>(v)); break;
+      case '\0': return *this;
+      default:
+        --next;
+        put(ch);
+    }
   }
   return *this;
 }
@@ -131,6 +156,28 @@ bool parse_fixed(const char* s, uint8_t decimals, int32_t* out) {
   }
   *out = negative ? -static_cast<int32_t>(value) : static_cast<int32_t>(value);
   return true;
+}
+
+int8_t decimal_places(const char* s) {
+  if (*s == '-' || *s == '+') ++s;
+  uint8_t digits = 0;
+  int8_t places = -1;
+  for (; *s; ++s) {
+    if (*s == '.' && places < 0) places = 0;
+    else if (*s < '0' || *s > '9' || places >= 100) return -1;
+    else if (places >= 0) ++places;
+    else ++digits;
+  }
+  if (digits == 0 && places <= 0) return -1;
+  return places < 0 ? 0 : places;
+}
+
+const char* flash_string_at(const char* p, uint8_t index, uint8_t count) {
+  if (index >= count) return LM_F("?");
+  for (; index > 0; --index)
+    while (lm_flash_byte(p++) != 0) {
+    }
+  return p;
 }
 
 bool text_equal(const char* a, const char* b) {

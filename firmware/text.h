@@ -5,12 +5,17 @@
 //   char buf[32];
 //   lm::Text t(buf, sizeof buf);
 //   t.put("kp=").put_fixed(4800, 3);   // "kp=4.800", NUL-terminated
+//   t.format(LM_F(" l=%u sd=%1"), 143, 25);  // " l=143 sd=2.5"
 //   int32_t v;
 //   bool ok = lm::parse_fixed("4.8", 3, &v);   // v = 4800
 #pragma once
 #include <stdint.h>
 
 namespace lm {
+
+// A format() argument: a number, or a pointer for %s and %r (16 bits on the
+// AVR, so every argument travels in registers).
+using Arg = uintptr_t;
 
 class Text {
  public:
@@ -23,6 +28,10 @@ class Text {
   Text& put_fixed(int32_t v, uint8_t decimals);  // decimals 0..3
   Text& put_hex16(uint16_t v);
   Text& put_hex8(uint8_t v);
+  // Flash text with % fields filled from a..d in order: %u unsigned, %d signed,
+  // %1 signed with one decimal (25 -> 2.5), %x four hex digits, %h two, %s a
+  // flash string, %r a RAM string. Any other character after % is printed.
+  Text& format(const char* flash_fmt, Arg a = 0, Arg b = 0, Arg c = 0, Arg d = 0);
   // Terminates the line with '\n', overwriting the last character if full.
   Text& end_line();
   const char* c_str() const { return buf_; }
@@ -40,6 +49,13 @@ class Text {
 // into value * 10^decimals. Rejects empty strings, junk, more fraction digits
 // than allowed, and magnitudes beyond +-2e9.
 bool parse_fixed(const char* s, uint8_t decimals, int32_t* out);
+// Fraction digits of a well-formed decimal ("12.345" -> 3, "12" -> 0), or -1
+// when s is not a number at all: tells "too many decimals" from "not a number".
+int8_t decimal_places(const char* s);
+
+// The index-th of `count` NUL-separated strings in flash ("a\0bc\0d", 1 -> "bc"),
+// "?" when index >= count.
+const char* flash_string_at(const char* packed, uint8_t index, uint8_t count);
 
 bool text_equal(const char* a, const char* b);
 bool text_equal_flash(const char* ram, const char* flash);

@@ -4,13 +4,6 @@
 
 namespace lm {
 
-Calibration default_calibration() {
-  Calibration c;
-  c.left = SensorCal{150, 800, 475};
-  c.right = SensorCal{150, 800, 475};
-  return c;
-}
-
 const char* cal_status_name(CalStatus s) {
   switch (s) {
     case CalStatus::Ok: return "ok";

@@ -46,8 +46,14 @@ void ObstacleFsm::enter(State s) {
       break;
     case State::Detect: break;
     case State::Avoid: begin_phase(AvoidPhase::Stop); break;
-    case State::Recover: spin_left_ = turn_left(cfg_->recover_turn); break;
-    case State::Search: spin_left_ = turn_left(cfg_->search_turn); break;
+    case State::Recover:
+      spin_left_ = turn_left(cfg_->recover_turn);
+      limit_ = ms_to_ticks(cfg_->recover_ms, cfg_->tick_ms);
+      break;
+    case State::Search:
+      spin_left_ = turn_left(cfg_->search_turn);
+      limit_ = ms_to_ticks(cfg_->search_timeout_ms, cfg_->tick_ms);
+      break;
   }
 }
 
@@ -108,12 +114,11 @@ FsmOutput ObstacleFsm::step(const FsmInputs& in) {
       break;
     case State::Recover:
       if (in.line_seen) enter(State::Follow);
-      else if (ticks_ >= ms_to_ticks(cfg_->recover_ms, cfg_->tick_ms)) enter(State::Search);
+      else if (ticks_ >= limit_) enter(State::Search);
       break;
     case State::Search:
       if (in.line_seen) enter(State::Follow);
-      else if (cfg_->search_timeout_ms != 0 &&
-               ticks_ >= ms_to_ticks(cfg_->search_timeout_ms, cfg_->tick_ms)) gave_up = true;
+      else if (cfg_->search_timeout_ms != 0 && ticks_ >= limit_) gave_up = true;
       break;
   }
 
@@ -158,7 +163,7 @@ MotorCommand ObstacleFsm::avoid_command() const {
 // Outer wheel at recover_pwm, inner wheel at outer * (R - h) / (R + h), with the
 // radius R growing linearly from the start radius to recover_radius_mm.
 MotorCommand ObstacleFsm::recover_command() const {
-  const int32_t n = ms_to_ticks(cfg_->recover_ms, cfg_->tick_ms);
+  const int32_t n = limit_;
   const int32_t r0 = cfg_->recover_start_radius_mm;
   const int32_t r1 = cfg_->recover_radius_mm;
   const int32_t t = ticks_ < n - 1 ? ticks_ : (n > 0 ? n - 1 : 0);

@@ -11,11 +11,12 @@ uint16_t addr_;
 uint16_t index_;
 uint16_t count_;
 EepromSource source_;
+void* context_;
 
 // Starts one byte write; EEPE is clear whenever this runs.
 void write_next() {
   EEAR = static_cast<uint16_t>(addr_ + index_);
-  EEDR = source_(index_);
+  EEDR = source_(context_);
   ++index_;
   EECR = static_cast<uint8_t>((EECR & ~(_BV(EEPM1) | _BV(EEPM0))) | _BV(EEMPE));  // erase + write
   EECR |= _BV(EEPE);  // within 4 cycles of EEMPE
@@ -33,12 +34,13 @@ void eeprom_read(uint16_t addr, uint8_t* dst, uint16_t n) {
   }
 }
 
-bool eeprom_write_async(uint16_t addr, uint16_t n, EepromSource source) {
+bool eeprom_write_async(uint16_t addr, uint16_t n, EepromSource source, void* context) {
   if (busy_ || (EECR & _BV(EEPE)) || n == 0) return false;
   addr_ = addr;
   index_ = 0;
   count_ = n;
   source_ = source;
+  context_ = context;
   busy_ = true;
   const uint8_t sreg = SREG;
   cli();

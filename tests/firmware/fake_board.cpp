@@ -8,7 +8,7 @@ FakeBoard fake;
 
 void FakeBoard::finish_eeprom() {
   while (write_left > 0) {
-    eeprom.at(write_addr + write_index) = source(write_index);
+    eeprom.at(write_addr + write_index) = source(context);
     ++write_index;
     --write_left;
   }
@@ -16,7 +16,7 @@ void FakeBoard::finish_eeprom() {
 
 void FakeBoard::cut_eeprom(uint16_t bytes) {
   for (uint16_t i = 0; i < bytes && write_left > 0; ++i) {
-    eeprom.at(write_addr + write_index) = source(write_index);
+    eeprom.at(write_addr + write_index) = source(context);
     ++write_index;
     --write_left;
   }
@@ -51,13 +51,14 @@ void eeprom_read(uint16_t addr, uint8_t* dst, uint16_t n) {
   for (uint16_t i = 0; i < n; ++i) dst[i] = fake.eeprom.at(addr + i);
 }
 
-bool eeprom_write(uint16_t addr, uint16_t n, uint8_t (*next_byte)(uint16_t)) {
+bool eeprom_write(uint16_t addr, uint16_t n, EepromSource next_byte, void* context) {
   if (fake.write_left > 0) return false;
   ++fake.eeprom_writes;
   fake.write_addr = addr;
   fake.write_left = n;
   fake.write_index = 0;
   fake.source = next_byte;
+  fake.context = context;
   if (!fake.eeprom_async) fake.finish_eeprom();
   return true;
 }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "board.h"
 #include "core/motor_command.h"
 
 struct FakeBoard {
@@ -14,7 +15,8 @@ struct FakeBoard {
   std::vector<uint8_t> eeprom = std::vector<uint8_t>(1024, 0xFF);
   bool eeprom_async = false;           // true: writes wait for finish_eeprom()
   uint16_t write_addr = 0, write_left = 0, write_index = 0;
-  uint8_t (*source)(uint16_t) = nullptr;
+  board::EepromSource source = nullptr;
+  void* context = nullptr;
   uint16_t tick_ms = 0, ping_ms = 0;
   int eeprom_writes = 0;
   lm::MotorCommand motors{};           // the last motors_write

@@ -1,5 +1,7 @@
 #include "params.h"
 
+#include "contract/params.h"
+
 #include <gtest/gtest.h>
 
 #include <set>
@@ -19,9 +21,10 @@ TEST(Params, NamesAreUniqueAndFindable) {
   for (uint8_t i = 0; i < lm::param_count(); ++i) {
     lm::ParamInfo info;
     lm::param_info(i, &info);
-    EXPECT_TRUE(names.insert(info.name).second) << info.name;
-    EXPECT_EQ(lm::param_find(info.name), i);
-    EXPECT_LE(info.min, info.max) << info.name;
+    const char* name = lm::param_flash_name(i);
+    EXPECT_TRUE(names.insert(name).second) << name;
+    EXPECT_EQ(lm::param_find(name), i);
+    EXPECT_LE(info.min, info.max) << name;
   }
   EXPECT_EQ(lm::param_find("nope"), -1);
   EXPECT_EQ(lm::param_find(""), -1);
@@ -34,7 +37,7 @@ TEST(Params, DefaultsAreInRange) {
     for (uint8_t i = 0; i < lm::param_count(); ++i) {
       lm::ParamInfo info;
       lm::param_info(i, &info);
-      EXPECT_TRUE(lm::param_in_range(info, lm::param_get_raw(s, i))) << info.name;
+      EXPECT_TRUE(lm::param_in_range(info, lm::param_get_raw(s, i))) << lm::param_flash_name(i);
     }
   }
 }
@@ -61,10 +64,10 @@ TEST(Params, SetTable) {
       {"kp", "1000.001", lm::SetResult::OutOfRange, "kp=1000.000"},
       {"kp", "-1", lm::SetResult::OutOfRange, "kp=1000.000"},
       {"kp", "abc", lm::SetResult::BadValue, "kp=1000.000"},
-      {"kp", "1.0001", lm::SetResult::BadValue, "kp=1000.000"},
+      {"kp", "1.0001", lm::SetResult::TooManyDecimals, "kp=1000.000"},
       {"base_pwm", "255", lm::SetResult::Ok, "base_pwm=255"},
       {"base_pwm", "256", lm::SetResult::OutOfRange, "base_pwm=255"},
-      {"base_pwm", "1.5", lm::SetResult::BadValue, "base_pwm=255"},
+      {"base_pwm", "1.5", lm::SetResult::TooManyDecimals, "base_pwm=255"},
       {"tick_ms", "9", lm::SetResult::OutOfRange, "tick_ms=50"},
       {"tick_ms", "20", lm::SetResult::Ok, "tick_ms=20"},
       {"temp_c", "-12.5", lm::SetResult::Ok, "temp_c=-12.5"},
@@ -100,15 +103,37 @@ TEST(Params, SetReachesTheConfigField) {
 
 TEST(Params, RangeText) {
   char buf[48];
-  lm::ParamInfo info;
-  lm::param_info(static_cast<uint8_t>(lm::param_find("controller")), &info);
   lm::Text t(buf, sizeof buf);
-  lm::param_format_range(t, info);
+  lm::param_format_range(t, static_cast<uint8_t>(lm::param_find("controller")));
   EXPECT_STREQ(t.c_str(), "pid|onoff");
-  lm::param_info(static_cast<uint8_t>(lm::param_find("kd")), &info);
   lm::Text u(buf, sizeof buf);
-  lm::param_format_range(u, info);
+  lm::param_format_range(u, static_cast<uint8_t>(lm::param_find("kd")));
   EXPECT_STREQ(u.c_str(), "0..100");
+  lm::Text v(buf, sizeof buf);
+  lm::param_format_range(v, static_cast<uint8_t>(lm::param_find("search_dir")));
+  EXPECT_STREQ(v.c_str(), "left|right|last");
+}
+
+// The names come from contract/params.h, in its order, one row each.
+TEST(Params, NamesAreTheContractsInItsOrder) {
+  ASSERT_EQ(lm::param_count(), lm::kParamCount);
+  for (uint8_t i = 0; i < lm::param_count(); ++i)
+    EXPECT_STREQ(lm::param_flash_name(i), lm::param_text(static_cast<lm::Param>(i)));
+}
+
+TEST(Params, TooManyDecimalsIsToldApartFromNotANumber) {
+  lm::Settings s = lm::default_settings();
+  const uint8_t kp = static_cast<uint8_t>(lm::param_find("kp"));
+  const uint8_t temp = static_cast<uint8_t>(lm::param_find("temp_c"));
+  const uint8_t pwm = static_cast<uint8_t>(lm::param_find("base_pwm"));
+  EXPECT_EQ(lm::param_set_text(s, kp, "120.5555"), lm::SetResult::TooManyDecimals);
+  EXPECT_EQ(lm::param_set_text(s, temp, "21.25"), lm::SetResult::TooManyDecimals);
+  EXPECT_EQ(lm::param_set_text(s, pwm, "1.5"), lm::SetResult::TooManyDecimals);
+  EXPECT_EQ(lm::param_set_text(s, kp, "1.2.3"), lm::SetResult::BadValue);
+  EXPECT_EQ(lm::param_set_text(s, kp, "."), lm::SetResult::BadValue);
+  EXPECT_EQ(lm::param_set_text(s, kp, "-"), lm::SetResult::BadValue);
+  EXPECT_EQ(lm::param_set_text(s, kp, "1e3"), lm::SetResult::BadValue);
+  EXPECT_EQ(lm::param_get_raw(s, kp), lm::tuned_config().kp_milli);  // nothing changed
 }
 
 }  // namespace

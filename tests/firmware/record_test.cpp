@@ -197,7 +197,7 @@ TEST(Record, LayoutPinnedToVersion) {
   for (uint8_t i = 0; i < lm::param_count(); ++i) {
     lm::ParamInfo info;
     lm::param_info(i, &info);
-    names += info.name;
+    names += lm::param_flash_name(i);
     names += ':';
     names += std::to_string(lm::param_width(info.type));
     names += ',';

@@ -28,7 +28,7 @@ struct Calibration {
 
 // Uncalibrated defaults: typical TCRT5000 module levels on matte white paper and
 // black electrical tape at 2.5 mm (about 0.7 V and 3.9 V at 5 V AVcc).
-Calibration default_calibration();
+constexpr Calibration default_calibration() { return Calibration{SensorCal{150, 800, 475}, SensorCal{150, 800, 475}}; }
 
 struct CalLimits {
   uint8_t samples = 50;             // samples per sensor and surface (paper: 50)

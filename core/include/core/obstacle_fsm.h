@@ -88,6 +88,7 @@ class ObstacleFsm {
   AvoidPhase phase_ = AvoidPhase::Stop;
   uint16_t phase_left_ = 0;   // ticks left in the current AVOID phase
   uint16_t ticks_ = 0;        // ticks since the state was entered
+  uint16_t limit_ = 0;        // RECOVER / SEARCH: its duration in ticks, set on entry
   uint8_t lost_ = 0;
   int8_t last_side_ = 0;      // +1 line last seen left, -1 right
   bool spin_left_ = false;    // chosen on SEARCH / RECOVER entry

@@ -4,12 +4,11 @@
 //
 // Interface in the firmware's integer units: e in permille of one error unit
 // (the paper's e in -0.5..0.5 is -500..500 here), gains in milli-units (Kp 4.8
-// -> 4800), u in PWM counts limited to +-output_limit. Inside, single-precision
-// float: on the ATmega328P a step costs ~1500 cycles this way against ~4500
-// for the int32 version it replaced (six 32-bit divisions); docs/fixed-point.md
-// has the measurements. configure() folds T_s into the gains, so step() has no
-// division at all. Host and AVR round float alike (IEEE single, no FMA), and
-// tests/sim/core_vectors_test.cpp checks they agree bit for bit.
+// -> 4800), u in PWM counts limited to +-output_limit. Inside, integers only:
+// configure() turns each gain, with T_s folded in, into a 15-bit mantissa and
+// a shift (lm::Gain), so step() is three 16x16 -> 32-bit multiplies and
+// shifts, with no division and no float (docs/fixed-point.md has the cycles).
+// The sum is kept in 1/256 PWM, so host and AVR give identical outputs.
 //
 // The integral is kept as the I term itself (Ki T_s sum e, in PWM), so a new
 // Ki does not make the output jump. Anti-windup:
@@ -32,6 +31,15 @@ struct PidGains {
   int32_t kd_milli;
 };
 
+// A non-negative factor as mantissa / 2^shift (mantissa < 2^15): num / den
+// to 15 significant bits. x * gain costs one 16x16 multiply and a shift.
+struct Gain {
+  uint16_t mantissa;
+  uint8_t shift;
+};
+Gain make_gain(uint32_t num, uint32_t den);  // den > 0; values >= 2^15 saturate
+int32_t apply_gain(const Gain& g, int16_t x);  // x * g, rounded toward -infinity
+
 class Pid {
  public:
   struct Limits {
@@ -41,6 +49,7 @@ class Pid {
     static constexpr int32_t kMaxIntegralLimitMilli = 1000000;  // 1000 unit-s
     static constexpr int16_t kMaxErrorPermille = 1000;
   };
+  static constexpr uint8_t kFracBits = 8;  // the sum is in 1/256 PWM
 
   // Values outside Limits are clamped into them; dt_ms is clamped to 1..1000.
   void configure(const PidGains& gains, uint16_t dt_ms, int32_t integral_limit_milli,
@@ -55,23 +64,26 @@ class Pid {
   void rebase(int16_t error_permille) { prev_error_ = error_permille; }
   int16_t step(int16_t error_permille);
 
-  float i_term_pwm() const { return i_term_; }
-  float i_term_limit_pwm() const { return i_limit_; }
-  float kp_per_permille() const { return kp_; }
+  // For tests and tools (host): the terms in PWM.
+  float i_term_pwm() const { return static_cast<float>(i_term_) / (1 << kFracBits); }
+  float i_term_limit_pwm() const { return static_cast<float>(i_limit_) / (1 << kFracBits); }
+  float kp_per_permille() const {
+    return static_cast<float>(kp_.mantissa) / static_cast<float>(1UL << kp_.shift) / (1 << kFracBits);
+  }
 
  private:
-  float dt_s_ = 0;
-  float integral_limit_ = 0;  // unit error-seconds
-  float kp_ = 0;              // PWM per permille
-  float ki_dt_ = 0;           // PWM per permille per step (Ki T_s)
-  float kd_dt_ = 0;           // PWM per permille change (Kd / T_s)
-  float i_limit_ = 0;         // PWM
+  uint16_t dt_ms_ = 0;  // zero-initialised: a Pid in .bss needs no flash image
+  int32_t integral_limit_milli_ = 0;
+  Gain kp_{};     // 1/256 PWM per permille
+  Gain ki_dt_{};  // 1/256 PWM per permille and step (Ki T_s)
+  Gain kd_dt_{};  // 1/256 PWM per permille change (Kd / T_s)
+  int32_t i_limit_ = 0;  // 1/256 PWM
+  int32_t i_term_ = 0;   // 1/256 PWM
   int16_t output_limit_ = 0;
+  int16_t prev_error_ = 0;
   bool conditional_ = false;
   bool saturated_high_ = false;
   bool saturated_low_ = false;
-  float i_term_ = 0;
-  int16_t prev_error_ = 0;
 };
 
 }  // namespace lm

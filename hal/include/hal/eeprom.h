@@ -6,17 +6,17 @@
 // come from a callback, so no copy of the record is held here.
 //
 //   hal::eeprom_read(0, buf, n);
-//   hal::eeprom_write_async(0, n, &record_byte);  // record_byte(i) -> byte i
+//   hal::eeprom_write_async(0, n, &next_byte, &encoder);  // next_byte(&encoder) -> the next byte
 //   while (hal::eeprom_busy()) { ... }            // or poll from the main loop
 #pragma once
 #include <stdint.h>
 
 namespace hal {
 
-using EepromSource = uint8_t (*)(uint16_t index);
+using EepromSource = uint8_t (*)(void* context);  // the next byte, called once per byte in order
 
 void eeprom_read(uint16_t addr, uint8_t* dst, uint16_t n);
-bool eeprom_write_async(uint16_t addr, uint16_t n, EepromSource source);  // false if busy
+bool eeprom_write_async(uint16_t addr, uint16_t n, EepromSource source, void* context);  // false if busy
 bool eeprom_busy();
 
 }  // namespace hal

@@ -1,0 +1,256 @@
+#include "commands.h"
+
+#include <stddef.h>
+
+#include "app.h"
+#include "board.h"
+#include "hal/progmem.h"
+#include "names.h"
+#include "params.h"
+
+namespace lm {
+namespace {
+
+using Handler = void (*)(App&, const char*, const char*);
+
+struct Command {
+  const char* usage;  // flash: "set NAME VALUE"; the first word is the name
+  uint8_t words;      // words after the name: min << 4 | max
+  Handler run;
+};
+
+LM_FLASH_STRING(uHelp, "help");
+LM_FLASH_STRING(uStatus, "status");
+LM_FLASH_STRING(uParams, "params");
+LM_FLASH_STRING(uGet, "get NAME");
+LM_FLASH_STRING(uSet, "set NAME VALUE");
+LM_FLASH_STRING(uCal, "cal [white|black|reset]");
+LM_FLASH_STRING(uSave, "save");
+LM_FLASH_STRING(uLoad, "load");
+LM_FLASH_STRING(uDefaults, "defaults [tuned|paper]");
+LM_FLASH_STRING(uGo, "go");
+LM_FLASH_STRING(uStop, "stop");
+LM_FLASH_STRING(uStream, "stream on|off");
+LM_FLASH_STRING(uReset, "reset");
+LM_FLASH_STRING(uTest, "test hang");
+
+const Command kCommands[] LM_FLASH = {
+    {uHelp, 0x00, &Commands::help},         {uStatus, 0x00, &Commands::status},
+    {uParams, 0x00, &Commands::params},     {uGet, 0x11, &Commands::get},
+    {uSet, 0x22, &Commands::set},           {uCal, 0x01, &Commands::cal},
+    {uSave, 0x00, &Commands::save},         {uLoad, 0x00, &Commands::load},
+    {uDefaults, 0x01, &Commands::defaults}, {uGo, 0x00, &Commands::go},
+    {uStop, 0x00, &Commands::stop},         {uStream, 0x11, &Commands::stream},
+    {uReset, 0x00, &Commands::reset},       {uTest, 0x11, &Commands::test},
+};
+constexpr uint8_t kCommandCount = sizeof(kCommands) / sizeof(kCommands[0]);
+
+// The command currently running, for usage().
+const Command* g_running = nullptr;
+
+const char* usage_of(const Command* c) { return reinterpret_cast<const char*>(lm_flash_word(&c->usage)); }
+
+// "ERR usage: <usage line of the command running>".
+void usage() { say(LM_F("ERR usage: %s"), reinterpret_cast<Arg>(usage_of(g_running))); }
+
+// True when the flash usage line starts with word and then a space or its end.
+bool names(const char* usage, const char* word) {
+  while (*word && static_cast<char>(lm_flash_byte(usage)) == *word) {
+    ++usage;
+    ++word;
+  }
+  const char end = static_cast<char>(lm_flash_byte(usage));
+  return *word == '\0' && (end == '\0' || end == ' ');
+}
+
+bool is(const char* word, const char* flash_word) { return word && text_equal_flash(word, flash_word); }
+
+}  // namespace
+
+void Commands::run(App& app, uint8_t n, char* words[3]) {
+  for (const Command* c = kCommands; c < kCommands + kCommandCount; ++c) {
+    if (!names(usage_of(c), words[0])) continue;
+    g_running = c;
+    const uint8_t args = static_cast<uint8_t>(n - 1), range = lm_flash_byte(&c->words);
+    if (args < (range >> 4) || args > (range & 0x0F)) return usage();
+    const Handler h = reinterpret_cast<Handler>(lm_flash_word(&c->run));
+    return h(app, n > 1 ? words[1] : nullptr, n > 2 ? words[2] : nullptr);
+  }
+  say(LM_F("ERR unknown command '%r' (try help)"), reinterpret_cast<Arg>(words[0]));
+}
+
+bool Commands::busy(const App& app) {
+  if (app.store_.saving()) say(LM_F("ERR busy: saving"));
+  else if (app.cal_.active()) say(LM_F("ERR busy: calibrating"));
+  else return false;
+  return true;
+}
+
+const char* Commands::cal_source_name(const App& app) {
+  return flash_string_at(LM_F("default\0eeprom\0measured\0manual"), static_cast<uint8_t>(app.cal_source_), 4);
+}
+
+void Commands::help(App&, const char*, const char*) {
+  char buf[kLineMax];
+  Text t(buf, sizeof buf);
+  t.put_flash(LM_F("OK"));
+  for (const Command* c = kCommands; c < kCommands + kCommandCount; ++c) {
+    t.put(' ');
+    for (const char* u = usage_of(c); lm_flash_byte(u) > ' '; ++u) t.put(static_cast<char>(lm_flash_byte(u)));
+  }
+  send(t);
+}
+
+void Commands::status(App& app, const char*, const char*) {
+  char buf[kLineMax + 32];  // the longest reply: every field at its widest
+  Text t(buf, sizeof buf);
+  t.format(LM_F("OK state=%s ee=%s cal=%s"),
+           reinterpret_cast<Arg>(state_flash_name(app.pilot_.fsm().state(), app.pilot_.running())),
+           reinterpret_cast<Arg>(load_result_flash_name(app.store_.last_load())),
+           reinterpret_cast<Arg>(cal_source_name(app)));
+  if (app.store_.saving()) t.put_flash(LM_F(" saving"));
+  if (app.streaming_) t.put_flash(LM_F(" streaming"));
+  t.format(LM_F(" drops=%u"), app.drops_);
+  board::append_status(t);
+  send(t);
+}
+
+void Commands::params(App& app, const char*, const char*) {
+  say(LM_F("OK params %u"), param_count());
+  app.console_.start(Console::Listing::Params);
+}
+
+// The parameter named, or -1 after replying that there is none.
+static int8_t find_param(const char* name) {
+  const int8_t i = param_find(name);
+  if (i < 0) say(LM_F("ERR unknown param '%r' (try params)"), reinterpret_cast<Arg>(name));
+  return i;
+}
+
+void Commands::get(App& app, const char* name, const char*) {
+  const int8_t i = find_param(name);
+  if (i < 0) return;
+  char buf[kLineMax];
+  Text t(buf, sizeof buf);
+  t.put_flash(LM_F("OK "));
+  param_format(t, app.settings_, static_cast<uint8_t>(i));
+  send(t);
+}
+
+void Commands::set(App& app, const char* name, const char* value) {
+  const int8_t i = find_param(name);
+  if (i < 0 || busy(app)) return;
+  const uint8_t index = static_cast<uint8_t>(i);
+  char buf[kLineMax];
+  Text t(buf, sizeof buf);
+  const SetResult r = param_set_text(app.settings_, index, value);
+  if (r == SetResult::Ok) {
+    ParamInfo info;
+    param_info(index, &info);
+    if (info.offset >= offsetof(Settings, cal)) app.cal_source_ = App::CalSource::Manual;
+    app.apply_settings();
+    t.put_flash(LM_F("OK "));
+    param_format(t, app.settings_, index);
+  } else if (r == SetResult::OutOfRange) {
+    t.format(LM_F("ERR out of range: %r "), reinterpret_cast<Arg>(name));
+    param_format_range(t, index);
+  } else if (r == SetResult::TooManyDecimals) {
+    ParamInfo info;
+    param_info(index, &info);
+    t.format(LM_F("ERR too many decimals in '%r' for %r (at most %u)"), reinterpret_cast<Arg>(value),
+             reinterpret_cast<Arg>(name), param_decimals(info.type));
+  } else {
+    t.format(LM_F("ERR bad value '%r' for %r: expected "), reinterpret_cast<Arg>(value), reinterpret_cast<Arg>(name));
+    param_format_range(t, index);
+  }
+  send(t);
+}
+
+static void put_levels(Text& t, const SensorCal& c) { t.format(LM_F("%u/%u/%u"), c.white, c.black, c.threshold); }
+
+void Commands::cal(App& app, const char* word, const char*) {
+  if (!word) {
+    char buf[kLineMax];
+    Text t(buf, sizeof buf);
+    t.put_flash(LM_F("OK cal l="));
+    put_levels(t, app.settings_.cal.left);
+    t.put_flash(LM_F(" r="));
+    put_levels(t, app.settings_.cal.right);
+    t.format(LM_F(" src=%s"), reinterpret_cast<Arg>(cal_source_name(app)));
+    return send(t);
+  }
+  if (busy(app)) return;
+  if (app.pilot_.running()) return say(LM_F("ERR busy: running, 'stop' first"));
+  if (is(word, LM_F("white"))) return app.start_cal(CalSession::Phase::White, false);  // replies when the samples are in
+  if (is(word, LM_F("black"))) {
+    if (!app.cal_.white_done()) return say(LM_F("ERR cal: run 'cal white' first"));
+    return app.start_cal(CalSession::Phase::Black, false);  // a repeat after a failure measures afresh
+  }
+  if (!is(word, LM_F("reset"))) return usage();
+  load_default_calibration(&app.settings_.cal);
+  app.cal_source_ = App::CalSource::Default;
+  app.apply_settings();
+  say(LM_F("OK cal reset to built-in levels"));
+}
+
+void Commands::save(App& app, const char*, const char*) {
+  if (!busy(app)) app.begin_save();
+}
+
+void Commands::load(App& app, const char*, const char*) {
+  if (busy(app)) return;
+  const LoadResult r = app.store_.load(&app.settings_, false);
+  if (r != LoadResult::Ok)
+    return say(LM_F("ERR eeprom %s; settings unchanged"), reinterpret_cast<Arg>(load_result_flash_name(r)));
+  app.cal_source_ = App::CalSource::Eeprom;
+  app.apply_settings();
+  char buf[kLineMax];
+  Text t(buf, sizeof buf);
+  t.put_flash(LM_F("OK loaded"));
+  app.store_.put_other_copy(t);
+  send(t);
+}
+
+void Commands::defaults(App& app, const char* word, const char*) {
+  if (busy(app)) return;
+  const bool paper = is(word, LM_F("paper"));
+  if (word && !paper && !is(word, LM_F("tuned"))) return usage();
+  load_preset(&app.settings_.config, paper);
+  app.apply_settings();
+  say(LM_F("OK defaults %s (calibration kept; save to keep)"),
+      reinterpret_cast<Arg>(paper ? LM_F("paper") : LM_F("tuned")));
+}
+
+void Commands::go(App& app, const char*, const char*) {
+  if (app.cal_.active()) return say(LM_F("ERR busy: calibrating"));
+  app.pilot_.start();
+  say(LM_F("OK go"));
+}
+
+void Commands::stop(App& app, const char*, const char*) {
+  app.stop_now();
+  say(LM_F("OK stop"));
+}
+
+void Commands::stream(App& app, const char* word, const char*) {
+  if (is(word, LM_F("on"))) {
+    say(LM_F("OK stream on"));
+    return app.console_.start(Console::Listing::StreamDump);  // parameters as '# name=value', then the header
+  }
+  if (!is(word, LM_F("off"))) return usage();
+  app.streaming_ = false;
+  say(LM_F("OK stream off"));
+}
+
+void Commands::reset(App& app, const char*, const char*) {
+  app.reset_requested_ = true;
+  say(LM_F("OK reset"));
+}
+
+void Commands::test(App& app, const char* word, const char*) {
+  if (!is(word, LM_F("hang"))) return usage();
+  app.hang_requested_ = true;
+  say(LM_F("OK hang: the watchdog resets in 250 ms"));
+}
+
+}  // namespace lm
