@@ -37,12 +37,12 @@ const ParamInfo kParams[] LM_FLASH = {
     {LM_CFG(confirm_samples), ParamType::U8, EnumId::None, 0, 50},
     {LM_CFG(echo_forgive), ParamType::U8, EnumId::None, 0, 5},
     {LM_CFG(temperature_dc), ParamType::Deci16, EnumId::None, -40, 85},
-    {LM_CFG(avoid_stop_ms), ParamType::U16, EnumId::None, 0, 10000},
-    {LM_CFG(avoid_reverse_ms), ParamType::U16, EnumId::None, 0, 10000},
-    {LM_CFG(avoid_turn_ms), ParamType::U16, EnumId::None, 0, 10000},
-    {LM_CFG(avoid_forward_ms), ParamType::U16, EnumId::None, 0, 10000},
-    {LM_CFG(avoid_return_ms), ParamType::U16, EnumId::None, 0, 10000},
-    {LM_CFG(avoid_pass_ms), ParamType::U16, EnumId::None, 0, 10000},
+    {LM_CFG(avoid_ms[0]), ParamType::U16, EnumId::None, 0, 10000},
+    {LM_CFG(avoid_ms[1]), ParamType::U16, EnumId::None, 0, 10000},
+    {LM_CFG(avoid_ms[2]), ParamType::U16, EnumId::None, 0, 10000},
+    {LM_CFG(avoid_ms[3]), ParamType::U16, EnumId::None, 0, 10000},
+    {LM_CFG(avoid_ms[4]), ParamType::U16, EnumId::None, 0, 10000},
+    {LM_CFG(avoid_ms[5]), ParamType::U16, EnumId::None, 0, 10000},
     {LM_CFG(avoid_pwm), ParamType::U8, EnumId::None, 0, 255},
     {LM_CFG(avoid_turn_pwm), ParamType::U8, EnumId::None, 0, 255},
     {LM_CFG(recover_ms), ParamType::U16, EnumId::None, 0, 30000},
@@ -121,10 +121,12 @@ uint8_t param_width(ParamType type) {
   return type == ParamType::Milli32 ? 4 : (type == ParamType::U16 || type == ParamType::Deci16 ? 2 : 1);
 }
 
-int32_t param_get_raw(const Settings& s, uint8_t index) {
+int32_t param_get_raw(const Settings& s, uint8_t index) { return param_raw_at(reinterpret_cast<const uint8_t*>(&s), index); }
+
+int32_t param_raw_at(const uint8_t* image, uint8_t index) {
   ParamInfo info;
   param_info(index, &info);
-  const uint8_t* field = reinterpret_cast<const uint8_t*>(&s) + info.offset;
+  const uint8_t* field = image + info.offset;
   int32_t v = 0;
   memcpy(&v, field, param_width(info.type));  // little-endian on both targets
   if (info.type == ParamType::Deci16) v = static_cast<int16_t>(v);

@@ -42,6 +42,7 @@ const char* param_flash_name(uint8_t index);  // in flash
 uint8_t param_width(ParamType type);          // bytes in the EEPROM record
 uint8_t param_decimals(ParamType type);       // 3 (Milli32), 1 (Deci16), else 0
 int32_t param_get_raw(const Settings& s, uint8_t index);
+int32_t param_raw_at(const uint8_t* settings_image, uint8_t index);  // the same from a Settings image
 bool param_in_range(const ParamInfo& info, int32_t raw);
 bool param_set_raw(Settings& s, uint8_t index, int32_t raw);  // false (unchanged) if out of range
 SetResult param_set_text(Settings& s, uint8_t index, const char* text);

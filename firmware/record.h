@@ -3,11 +3,10 @@
 // the settings saved before.
 //
 //   offset 0  'L' 'M'            magic
-//          2  kRecordVersion     bump whenever the parameter table or this layout changes
-//          3  payload length
+//          2  kRecordVersion     bump whenever lm::Settings (core/config.h, calibration.h) changes
+//          3  payload length     sizeof(Settings)
 //          4  generation         +1 (mod 256) on every save; the newer valid copy wins
-//          5  payload            every parameter in table order, little-endian,
-//                                1/2/4 bytes by type (params.cpp)
+//          5  payload            the lm::Settings image, little-endian, no padding
 //          5+len  CRC-16/CCITT-FALSE of bytes 0..4+len, little-endian
 //
 // Copy 0 lives at EEPROM address 0, copy 1 at kRecordMaxSize. A save writes
@@ -16,8 +15,8 @@
 //
 // Writing streams the bytes one at a time (the EEPROM writes ~3.3 ms per byte
 // from its interrupt), so no copy of the record is kept in SRAM; loading decodes
-// into a scratch Settings and accepts it only if every check and every range
-// passes.
+// into a scratch Settings and accepts it only if every check and every
+// parameter's range (params.h) passes.
 //
 //   lm::RecordEncoder enc;
 //   enc.begin(&settings, generation);
@@ -32,16 +31,18 @@
 
 namespace lm {
 
-constexpr uint8_t kRecordVersion = 3;
+constexpr uint8_t kRecordVersion = 4;
 constexpr uint8_t kRecordHeader = 5;
 constexpr uint8_t kRecordMaxSize = 128;  // also the distance between the two copies
 constexpr uint8_t kRecordCopies = 2;
+constexpr uint8_t kRecordPayload = sizeof(Settings);
+constexpr uint8_t kRecordSize = kRecordHeader + kRecordPayload + 2;
+static_assert(kRecordSize <= kRecordMaxSize, "the record fits its slot");
 
 constexpr uint16_t record_address(uint8_t copy) { return static_cast<uint16_t>(copy * kRecordMaxSize); }
 
 uint16_t crc16_ccitt(uint16_t crc, uint8_t byte);
-uint8_t record_payload_size();
-uint16_t record_size();
+constexpr uint16_t record_size() { return kRecordSize; }
 
 enum class LoadResult : uint8_t { Ok = 0, Empty, BadMagic, BadVersion, BadLength, BadCrc, BadValue };
 
@@ -54,10 +55,7 @@ class RecordEncoder {
 
  private:
   const Settings* s_ = nullptr;  // all set by begin()
-  uint16_t payload_end_ = 0;
-  uint16_t pos_ = 0;
-  uint8_t param_ = 0;
-  uint8_t byte_ = 0;
+  uint8_t pos_ = 0;
   uint8_t generation_ = 0;
   uint16_t crc_ = 0;
 };

@@ -16,6 +16,8 @@ struct Settings {
   Config config;
   Calibration cal;
 };
+// No padding on either target: the EEPROM record's payload is this image.
+static_assert(sizeof(Settings) == sizeof(Config) + sizeof(Calibration), "Settings has no padding");
 
 constexpr Settings default_settings() { return Settings{tuned_config(), default_calibration()}; }
 

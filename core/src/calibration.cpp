@@ -46,12 +46,6 @@ uint32_t SurfaceAccumulator::variance_x100() const {
 
 uint16_t SurfaceAccumulator::sigma_x10() const { return isqrt32(variance_x100()); }
 
-bool SurfaceAccumulator::sigma_at_least(uint8_t lsb) const {
-  if (n_ == 0) return false;
-  const uint32_t n2 = static_cast<uint32_t>(n_) * n_;
-  return n2_variance(n_, sum_d_, sum_d2_) >= static_cast<uint32_t>(lsb) * lsb * n2;
-}
-
 void Calibrator::reset() {
   for (uint8_t i = 0; i < 2; ++i) {
     white_[i].reset();
@@ -80,8 +74,11 @@ CalCheck Calibrator::verify(const CalLimits& limits, Calibration* out) const {
     if (black_[s].count() < limits.samples) return {CalStatus::TooFewSamples, s, Surface::Black};
   }
   for (uint8_t s = 0; s < 2; ++s) {
-    if (white_[s].sigma_at_least(limits.max_sigma_lsb)) return {CalStatus::Noisy, s, Surface::White};
-    if (black_[s].sigma_at_least(limits.max_sigma_lsb)) return {CalStatus::Noisy, s, Surface::Black};
+    // sigma_x10 >= 10 * lsb exactly when sigma >= lsb: both floors are of
+    // the same exact quantity, 100 n^2 variance against (10 lsb n)^2.
+    const uint16_t noisy_x10 = static_cast<uint16_t>(limits.max_sigma_lsb * 10u);
+    if (white_[s].sigma_x10() >= noisy_x10) return {CalStatus::Noisy, s, Surface::White};
+    if (black_[s].sigma_x10() >= noisy_x10) return {CalStatus::Noisy, s, Surface::Black};
   }
   for (uint8_t s = 0; s < 2; ++s) {
     const int32_t contrast = static_cast<int32_t>(black_[s].mean()) - white_[s].mean();

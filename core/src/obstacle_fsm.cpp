@@ -40,35 +40,17 @@ void ObstacleFsm::enter(State s) {
   state_ = s;
   ticks_ = 0;
   entered_ = true;
-  switch (s) {
-    case State::Follow:
-      if (from != State::Detect) lost_ = 0;  // DETECT -> FOLLOW keeps counting a lost line
-      break;
-    case State::Detect: break;
-    case State::Avoid: begin_phase(AvoidPhase::Stop); break;
-    case State::Recover:
-      spin_left_ = turn_left(cfg_->recover_turn);
-      limit_ = ms_to_ticks(cfg_->recover_ms, cfg_->tick_ms);
-      break;
-    case State::Search:
-      spin_left_ = turn_left(cfg_->search_turn);
-      limit_ = ms_to_ticks(cfg_->search_timeout_ms, cfg_->tick_ms);
-      break;
+  if (s == State::Follow && from != State::Detect) lost_ = 0;  // DETECT -> FOLLOW keeps counting a lost line
+  if (s == State::Avoid) begin_phase(AvoidPhase::Stop);
+  if (s == State::Recover || s == State::Search) {
+    const bool recover = s == State::Recover;
+    spin_left_ = turn_left(recover ? cfg_->recover_turn : cfg_->search_turn);
+    limit_ = ms_to_ticks(recover ? cfg_->recover_ms : cfg_->search_timeout_ms, cfg_->tick_ms);
   }
 }
 
 uint16_t ObstacleFsm::phase_ticks(AvoidPhase p) const {
-  uint16_t ms = 0;
-  switch (p) {
-    case AvoidPhase::Stop: ms = cfg_->avoid_stop_ms; break;
-    case AvoidPhase::Reverse: ms = cfg_->avoid_reverse_ms; break;
-    case AvoidPhase::Turn: ms = cfg_->avoid_turn_ms; break;
-    case AvoidPhase::Forward: ms = cfg_->avoid_forward_ms; break;
-    case AvoidPhase::Return: ms = cfg_->avoid_return_ms; break;
-    case AvoidPhase::Pass: ms = cfg_->avoid_pass_ms; break;
-    case AvoidPhase::Done: return 0;
-  }
-  return ms_to_ticks(ms, cfg_->tick_ms);
+  return p == AvoidPhase::Done ? 0 : ms_to_ticks(cfg_->avoid_ms[static_cast<uint8_t>(p)], cfg_->tick_ms);
 }
 
 // First phase at or after `from` that lasts at least one tick.
@@ -93,17 +75,14 @@ FsmOutput ObstacleFsm::step(const FsmInputs& in) {
   entered_ = false;
   bool gave_up = false;
   const uint8_t streak = in.obstacle_streak;
-  const uint16_t detect = cfg_->detect_samples;
+  const uint8_t detect = cfg_->detect_samples;
   const uint16_t confirm = static_cast<uint16_t>(detect + cfg_->confirm_samples);
 
   switch (state_) {
     case State::Follow:
-      if (streak >= detect) enter(State::Detect);
-      else if (count_lost(in.line_seen)) enter(State::Search);
-      break;
     case State::Detect:
-      if (streak >= confirm) enter(State::Avoid);
-      else if (streak == 0) enter(State::Follow);
+      if (state_ == State::Follow ? streak >= detect : streak >= confirm) enter(state_ == State::Follow ? State::Detect : State::Avoid);
+      else if (state_ == State::Detect && streak == 0) enter(State::Follow);
       else if (count_lost(in.line_seen)) enter(State::Search);
       break;
     case State::Avoid:
@@ -113,12 +92,12 @@ FsmOutput ObstacleFsm::step(const FsmInputs& in) {
       }
       break;
     case State::Recover:
-      if (in.line_seen) enter(State::Follow);
-      else if (ticks_ >= limit_) enter(State::Search);
-      break;
     case State::Search:
       if (in.line_seen) enter(State::Follow);
-      else if (cfg_->search_timeout_ms != 0 && ticks_ >= limit_) gave_up = true;
+      else if (ticks_ >= limit_) {
+        if (state_ == State::Recover) enter(State::Search);
+        else gave_up = cfg_->search_timeout_ms != 0;
+      }
       break;
   }
 
@@ -142,22 +121,19 @@ FsmOutput ObstacleFsm::step(const FsmInputs& in) {
 
 MotorCommand ObstacleFsm::spin(bool left, uint8_t pwm) const {
   const int16_t p = pwm;
-  return left ? MotorCommand{static_cast<int16_t>(-p), p, false}
-              : MotorCommand{p, static_cast<int16_t>(-p), false};
+  return left ? MotorCommand{static_cast<int16_t>(-p), p, false} : MotorCommand{p, static_cast<int16_t>(-p), false};
 }
 
 MotorCommand ObstacleFsm::avoid_command() const {
   const int16_t fwd = cfg_->avoid_pwm;
   switch (phase_) {
-    case AvoidPhase::Stop: return kBrake;
     case AvoidPhase::Reverse: return MotorCommand{static_cast<int16_t>(-fwd), static_cast<int16_t>(-fwd), false};
-    case AvoidPhase::Turn: return spin(true, cfg_->avoid_turn_pwm);
+    case AvoidPhase::Turn:
+    case AvoidPhase::Return: return spin(phase_ == AvoidPhase::Turn, cfg_->avoid_turn_pwm);
     case AvoidPhase::Forward:
     case AvoidPhase::Pass: return MotorCommand{fwd, fwd, false};
-    case AvoidPhase::Return: return spin(false, cfg_->avoid_turn_pwm);
-    case AvoidPhase::Done: break;
+    default: return kBrake;  // Stop
   }
-  return kBrake;
 }
 
 // Outer wheel at recover_pwm, inner wheel at outer * (R - h) / (R + h), with the
@@ -168,8 +144,7 @@ MotorCommand ObstacleFsm::recover_command() const {
   const int32_t r1 = cfg_->recover_radius_mm;
   const int32_t t = ticks_ < n - 1 ? ticks_ : (n > 0 ? n - 1 : 0);
   // The last tick of the spiral (t = n - 1) is at the final radius.
-  const int32_t permille = n > 1 ? t * 1000 / (n - 1) : 1000;  // <= 6.6e7 before the division
-  const int32_t radius = r0 + (r1 - r0) * permille / 1000;
+  const int32_t radius = n > 1 ? r0 + (r1 - r0) * t / (n - 1) : r1;
   const int32_t h = cfg_->wheel_track_mm / 2;
   const int32_t outer = cfg_->recover_pwm;
   const int32_t inner = radius + h > 0 ? outer * (radius - h) / (radius + h) : -outer;

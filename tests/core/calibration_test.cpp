@@ -121,7 +121,23 @@ TEST(Calibration, AccumulatorCapsAtMaxSamples) {
   lm::SurfaceAccumulator b;
   for (int i = 0; i < 64; ++i) b.add(i % 2 ? 1023 : 0);
   EXPECT_NEAR(b.sigma_x10() / 10.0, 511.5, 0.2);
-  EXPECT_TRUE(b.sigma_at_least(8));
+  EXPECT_GE(b.sigma_x10(), 80);
+}
+
+// The noise limit is exact at its edge: two levels 16 apart have sigma 8.0
+// exactly (refused, "sigma < 8" is required), 15 apart 7.5 (accepted).
+TEST(Calibration, NoiseLimitIsExactAtTheEdge) {
+  for (const int step : {16, 15}) {
+    lm::Calibrator cal;
+    for (int i = 0; i < 50; ++i) {
+      const uint16_t w = static_cast<uint16_t>(150 + (i % 2) * step);
+      cal.add_white(w, w);
+      cal.add_black(800, 800);
+    }
+    lm::Calibration out = lm::default_calibration();
+    const lm::CalCheck c = cal.verify(lm::CalLimits{}, &out);
+    EXPECT_EQ(c.status, step == 16 ? lm::CalStatus::Noisy : lm::CalStatus::Ok) << step;
+  }
 }
 
 TEST(Calibration, StatusNames) {

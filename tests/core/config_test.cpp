@@ -20,11 +20,11 @@ TEST(Config, PaperPresetIsWhatThePaperPrints) {
   EXPECT_EQ(c.obstacle_mm, 200);
   EXPECT_EQ(c.detect_samples, 3);
   EXPECT_EQ(c.confirm_samples, 2);
-  EXPECT_EQ(c.avoid_stop_ms, 1000);
-  EXPECT_EQ(c.avoid_reverse_ms, 500);
-  EXPECT_EQ(c.avoid_turn_ms, 1000);
-  EXPECT_EQ(c.avoid_return_ms, 0);
-  EXPECT_EQ(c.avoid_pass_ms, 0);
+  EXPECT_EQ(c.avoid_ms[0], 1000);
+  EXPECT_EQ(c.avoid_ms[1], 500);
+  EXPECT_EQ(c.avoid_ms[2], 1000);
+  EXPECT_EQ(c.avoid_ms[4], 0);
+  EXPECT_EQ(c.avoid_ms[5], 0);
   EXPECT_EQ(c.recover_ms, 5000);
   EXPECT_EQ(c.recover_radius_mm, 300);
   EXPECT_EQ(c.search_pwm, 100);

@@ -143,8 +143,8 @@ TEST(ObstacleFsm, Row7_AvoidToRecoverAfter58Ticks) {
 
 TEST(ObstacleFsm, AvoidWithBypassPhases) {
   lm::Config c = lm::paper_config();
-  c.avoid_return_ms = 500;
-  c.avoid_pass_ms = 1000;
+  c.avoid_ms[4] = 500;
+  c.avoid_ms[5] = 1000;
   auto fp = make_fsm(State::Avoid, c);
   auto& f = *fp;
   for (int k = 0; k < 58; ++k) f.step(line(false));
@@ -162,7 +162,7 @@ TEST(ObstacleFsm, AvoidWithBypassPhases) {
 
 TEST(ObstacleFsm, ZeroLengthPhasesAreSkipped) {
   lm::Config c = lm::paper_config();
-  c.avoid_reverse_ms = 0;
+  c.avoid_ms[1] = 0;
   auto fp = make_fsm(State::Avoid, c);
   auto& f = *fp;
   for (int k = 0; k < 20; ++k) f.step(line(false));

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stddef.h>
+
 #include <algorithm>
 #include <vector>
 
@@ -9,8 +11,8 @@
 
 namespace {
 
-// CRC of "name:width," over the table; see LayoutPinnedToVersion.
-constexpr uint16_t kLayoutCrc = 57598;
+// CRC of "name@offset:width," over the table; see LayoutPinnedToVersion.
+constexpr uint16_t kLayoutCrc = 61100;
 
 std::vector<uint8_t> encode(const lm::Settings& s, uint8_t generation = 7) {
   lm::RecordEncoder enc;
@@ -44,7 +46,7 @@ TEST(Record, RoundTrip) {
   EXPECT_EQ(bytes[0], 'L');
   EXPECT_EQ(bytes[1], 'M');
   EXPECT_EQ(bytes[2], lm::kRecordVersion);
-  EXPECT_EQ(bytes[3], lm::record_payload_size());
+  EXPECT_EQ(bytes[3], sizeof(lm::Settings));
   EXPECT_EQ(bytes[4], 7);  // the generation
   lm::Settings out = lm::default_settings();
   uint8_t generation = 0;
@@ -103,8 +105,9 @@ TEST(Record, DistinctFailures) {
 TEST(Record, OutOfRangeValueWithValidCrcIsRejected) {
   std::vector<uint8_t> bytes = encode(custom());
   const int h = lm::kRecordHeader;
-  bytes[h] = 0xFF;  // tick_ms low byte -> 0x..FF, beyond 1000
-  bytes[h + 1] = 0x7F;
+  const size_t tick = offsetof(lm::Settings, config.tick_ms);
+  bytes[h + tick] = 0xFF;  // tick_ms 0x7FFF, beyond 1000
+  bytes[h + tick + 1] = 0x7F;
   const uint8_t len = bytes[3];
   uint16_t crc = 0xFFFF;
   for (int i = 0; i < h + len; ++i) crc = lm::crc16_ccitt(crc, bytes[i]);
@@ -190,22 +193,35 @@ TEST(RecordLoad, NeitherCopyValidReportsTheFailureNotEmpty) {
   EXPECT_EQ(lm::record_next_copy(where), 0);
 }
 
-// Guards the record layout: changing the parameter table without bumping
-// kRecordVersion would make old records decode into the wrong fields.
+// Guards the record layout: the payload is the Settings image, so moving,
+// adding or resizing a field without bumping kRecordVersion would make old
+// records decode into the wrong fields. The layout is the same on the host
+// and the AVR (no padding: static_asserts in config.h and settings.h).
 TEST(Record, LayoutPinnedToVersion) {
-  std::string names;
+  std::string layout;
   for (uint8_t i = 0; i < lm::param_count(); ++i) {
     lm::ParamInfo info;
     lm::param_info(i, &info);
-    names += lm::param_flash_name(i);
-    names += ':';
-    names += std::to_string(lm::param_width(info.type));
-    names += ',';
+    layout += std::string(lm::param_flash_name(i)) + "@" + std::to_string(info.offset) + ":" +
+              std::to_string(lm::param_width(info.type)) + ",";
   }
   uint16_t crc = 0xFFFF;
-  for (char c : names) crc = lm::crc16_ccitt(crc, static_cast<uint8_t>(c));
-  EXPECT_EQ(lm::kRecordVersion, 3);
-  EXPECT_EQ(crc, kLayoutCrc) << "parameter table changed: bump kRecordVersion and update kLayoutCrc";
+  for (char c : layout) crc = lm::crc16_ccitt(crc, static_cast<uint8_t>(c));
+  EXPECT_EQ(sizeof(lm::Settings), 76u);
+  EXPECT_EQ(lm::kRecordVersion, 4);
+  EXPECT_EQ(crc, kLayoutCrc) << "Settings layout changed: bump kRecordVersion and update kLayoutCrc";
+}
+
+// Every byte of the payload belongs to exactly one parameter: the image holds
+// nothing the table does not check on load.
+TEST(Record, EveryPayloadByteIsAParameter) {
+  std::vector<int> owner(sizeof(lm::Settings), 0);
+  for (uint8_t i = 0; i < lm::param_count(); ++i) {
+    lm::ParamInfo info;
+    lm::param_info(i, &info);
+    for (uint8_t b = 0; b < lm::param_width(info.type); ++b) ++owner.at(info.offset + b);
+  }
+  for (size_t b = 0; b < owner.size(); ++b) EXPECT_EQ(owner[b], 1) << "byte " << b;
 }
 
 }  // namespace

@@ -67,7 +67,6 @@ class SurfaceAccumulator {
   uint16_t mean() const;      // rounded, 0 with no sample
   uint32_t variance_x100() const;  // population variance in LSB^2, times 100
   uint16_t sigma_x10() const;      // population standard deviation in 0.1 LSB
-  bool sigma_at_least(uint8_t lsb) const;  // exact integer test of sigma >= lsb
 
  private:
   uint8_t n_ = 0;
