@@ -84,7 +84,7 @@ MotorCommand App::tick(uint32_t now_ms, const uint16_t* left, const uint16_t* ri
     if (cal_.save_after()) begin_save();
   }
 
-  const PilotOutputs out = pilot_.tick(PilotInputs{left, right, n, echoes, n_echoes});
+  const PilotOutputs& out = pilot_.tick(PilotInputs{left, right, n, echoes, n_echoes});
   board::motors_write(out.command);  // first: a reply or row below may wait for the UART
   if (out.gave_up) say(LM_F("# lost: line not found within search_ms, stopped"));
   if (streaming_) {

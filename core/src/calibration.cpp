@@ -18,16 +18,16 @@ const char* cal_status_name(CalStatus s) {
 bool SurfaceAccumulator::add(uint16_t sample) {
   if (n_ >= kMaxSamples) return false;
   if (n_ == 0) first_ = sample;
-  const int32_t d = static_cast<int32_t>(sample) - first_;
-  sum_d_ += d;
-  sum_d2_ += static_cast<uint32_t>(d * d);
+  const int16_t d = static_cast<int16_t>(sample - first_);  // |d| <= 1023
+  sum_ = static_cast<uint16_t>(sum_ + sample);
+  sum_d2_ += static_cast<uint32_t>(static_cast<int32_t>(d) * d);
   ++n_;
   return true;
 }
 
 uint16_t SurfaceAccumulator::mean() const {
   if (n_ == 0) return 0;
-  return static_cast<uint16_t>(first_ + div_round(sum_d_, n_));
+  return static_cast<uint16_t>(static_cast<uint16_t>(sum_ + n_ / 2) / n_);  // < 65536: 16-bit
 }
 
 // n^2 * variance = n * sum(d^2) - sum(d)^2, exact in 32 bits for n <= 64.
@@ -39,7 +39,8 @@ static uint32_t n2_variance(uint8_t n, int32_t sum_d, uint32_t sum_d2) {
 uint32_t SurfaceAccumulator::variance_x100() const {
   if (n_ == 0) return 0;
   const uint32_t n2 = static_cast<uint32_t>(n_) * n_;
-  const uint32_t n2v = n2_variance(n_, sum_d_, sum_d2_);
+  const int32_t sum_d = static_cast<int32_t>(sum_) - static_cast<int32_t>(n_) * first_;
+  const uint32_t n2v = n2_variance(n_, sum_d, sum_d2_);
   // variance <= 1023^2 / 4, so split the scaling to stay within 32 bits.
   return (n2v / n2) * 100 + (n2v % n2) * 100 / n2;
 }

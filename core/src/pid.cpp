@@ -32,25 +32,20 @@ int32_t apply_gain(const Gain& g, int16_t x) {
 
 void Pid::configure(const PidGains& gains, uint16_t dt_ms, int32_t integral_limit_milli,
                     int16_t output_limit_pwm, bool conditional_integration) {
-  dt_ms_ = dt_ms == 0 ? 1 : (dt_ms > 1000 ? 1000 : dt_ms);
-  integral_limit_milli_ = clamp32(integral_limit_milli, 0, Limits::kMaxIntegralLimitMilli);
+  const uint16_t dt = dt_ms == 0 ? 1 : (dt_ms > 1000 ? 1000 : dt_ms);
   output_limit_ = output_limit_pwm < 0 ? 0 : output_limit_pwm;
   conditional_ = conditional_integration;
-  set_gains(gains);
-}
-
-void Pid::set_gains(const PidGains& gains) {
   const uint32_t kp = static_cast<uint32_t>(clamp32(gains.kp_milli, 0, Limits::kMaxKpMilli));
   const uint32_t ki = static_cast<uint32_t>(clamp32(gains.ki_milli, 0, Limits::kMaxKiMilli));
   const uint32_t kd = static_cast<uint32_t>(clamp32(gains.kd_milli, 0, Limits::kMaxKdMilli));
   // Per permille of error, in 1/256 PWM: Kp = kp_milli * 256 / 1e6,
   // Ki T_s = ki_milli * dt_ms * 256 / 1e9, Kd / T_s = kd_milli * 256 / (1000 dt_ms).
   kp_ = make_gain(kp * 4, 15625);
-  ki_dt_ = make_gain(ki * dt_ms_, 3906250);
-  kd_dt_ = make_gain(kd * 32, static_cast<uint32_t>(dt_ms_) * 125);
+  ki_dt_ = make_gain(ki * dt, 3906250);
+  kd_dt_ = make_gain(kd * 32, static_cast<uint32_t>(dt) * 125);
   // |I| <= Ki * limit = ki_milli * limit_milli * 4 / 15625 (1/256 PWM), exact:
   // with b = 15625 b1 + b0 and ki = 15625 a1 + a0 no partial product passes 2^31.
-  const uint32_t b = static_cast<uint32_t>(integral_limit_milli_) * 4;
+  const uint32_t b = static_cast<uint32_t>(clamp32(integral_limit_milli, 0, Limits::kMaxIntegralLimitMilli)) * 4;
   const uint32_t b1 = b / 15625, b0 = b % 15625, a1 = ki / 15625, a0 = ki % 15625;
   i_limit_ = static_cast<int32_t>(ki * b1 + a1 * b0 + a0 * b0 / 15625);  // <= 2.56e8
   i_term_ = clamp_term(i_term_, i_limit_);

@@ -37,14 +37,14 @@ int16_t Pilot::control(int16_t e, bool reset, bool reacquired) {
   return pid_.step(e);
 }
 
-PilotOutputs Pilot::tick(const PilotInputs& in) {
+const PilotOutputs& Pilot::tick(const PilotInputs& in) {
   const uint8_t n = in.adc_count > kMaxSamplesPerTick ? kMaxSamplesPerTick : in.adc_count;
   for (uint8_t i = 0; i < n; ++i) {
     left_.push(in.left_adc[i]);
     right_.push(in.right_adc[i]);
   }
 
-  PilotOutputs out;
+  PilotOutputs& out = out_;
   out.left_filtered = left_.value();
   out.right_filtered = right_.value();
   out.range_fresh = in.echo_count > 0;

@@ -91,7 +91,7 @@ TEST(Pid, GainChangeWithoutBump) {
   p.reset(0);
   for (int i = 0; i < 20; ++i) p.step(100);
   const int16_t before = p.step(100);
-  p.set_gains({100000, 80000, 0});  // doubling Ki must not double the I term
+  p.configure({100000, 80000, 0}, 50, 50000, 255, false);  // doubling Ki must not double the I term
   const int16_t after = p.step(100);
   EXPECT_LE(std::abs(after - before), 1);
 }

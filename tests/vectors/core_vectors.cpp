@@ -107,18 +107,17 @@ void pid(VectorSink sink, Rng& rng) {
   Hash h;
   for (int trial = 0; trial < 20; ++trial) {
     Pid p;
-    p.configure({rng.range(0, 1000000), rng.range(0, 1000000), rng.range(0, 100000)},
-                static_cast<uint16_t>(rng.range(1, 1000)), rng.range(0, 1000000), static_cast<int16_t>(rng.range(0, 255)),
-                rng.range(0, 1) != 0);
+    const PidGains g{rng.range(0, 1000000), rng.range(0, 1000000), rng.range(0, 100000)};
+    const uint16_t dt = static_cast<uint16_t>(rng.range(1, 1000));
+    const int32_t limit = rng.range(0, 1000000);
+    const int16_t out = static_cast<int16_t>(rng.range(0, 255));
+    const bool cond = rng.range(0, 1) != 0;
+    p.configure(g, dt, limit, out, cond);
     p.reset(static_cast<int16_t>(rng.range(-500, 500)));
     for (int k = 0; k < 40; ++k) {
-      if (k == 20) p.set_gains({rng.range(0, 1000000), rng.range(0, 1000000), rng.range(0, 100000)});
+      if (k == 20) p.configure({rng.range(0, 1000000), rng.range(0, 1000000), rng.range(0, 100000)}, dt, limit, out, cond);
       h.add(p.step(static_cast<int16_t>(rng.range(-1000, 1000))));
-      const float i = p.i_term_pwm();
-      uint32_t bits;
-      static_assert(sizeof bits == sizeof i, "IEEE single");
-      __builtin_memcpy(&bits, &i, sizeof bits);
-      h.add(static_cast<int32_t>(bits));  // bit for bit
+      h.add(p.i_term_q8());  // the integral, exactly
     }
   }
   sink("pid", h.h);

@@ -54,24 +54,24 @@ struct CalCheck {
   Surface surface;  // for TooFewSamples and Noisy
 };
 
-// Mean and spread of up to kMaxSamples ADC samples, without storing them.
-// Sums are kept relative to the first sample so 32-bit arithmetic cannot
-// overflow on either target.
+// Mean and spread of up to kMaxSamples ADC samples, without storing them:
+// the plain sum fits 16 bits (64 x 1023), the squares are taken relative to
+// the first sample so 32-bit arithmetic cannot overflow on either target.
 class SurfaceAccumulator {
  public:
   static constexpr uint8_t kMaxSamples = 64;  // keeps n * sum(d^2) < 2^32
 
-  void reset() { n_ = 0; first_ = 0; sum_d_ = 0; sum_d2_ = 0; }
+  void reset() { n_ = 0; first_ = 0; sum_ = 0; sum_d2_ = 0; }
   bool add(uint16_t sample);  // false (ignored) once kMaxSamples are in
   uint8_t count() const { return n_; }
-  uint16_t mean() const;      // rounded, 0 with no sample
+  uint16_t mean() const;      // rounded (halves up), 0 with no sample
   uint32_t variance_x100() const;  // population variance in LSB^2, times 100
   uint16_t sigma_x10() const;      // population standard deviation in 0.1 LSB
 
  private:
   uint8_t n_ = 0;
   uint16_t first_ = 0;
-  int32_t sum_d_ = 0;
+  uint16_t sum_ = 0;
   uint32_t sum_d2_ = 0;
 };
 

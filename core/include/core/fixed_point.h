@@ -15,6 +15,8 @@ int32_t div_round(int32_t num, int32_t den);
 inline int32_t clamp32(int32_t v, int32_t lo, int32_t hi) {
   return v < lo ? lo : (v > hi ? hi : v);
 }
+// The 16-bit clamp: on the AVR a 32-bit compare costs twice the code.
+inline int16_t clamp16(int16_t v, int16_t lo, int16_t hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
 // floor(sqrt(v)) for any 32-bit value (bitwise method, no division).
 uint16_t isqrt32(uint32_t v);

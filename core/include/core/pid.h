@@ -52,11 +52,11 @@ class Pid {
   static constexpr uint8_t kFracBits = 8;  // the sum is in 1/256 PWM
 
   // Values outside Limits are clamped into them; dt_ms is clamped to 1..1000.
+  // Safe while running: new gains cause no output bump from the integral, as
+  // the stored I term is kept, re-clamped to the new Ki * limit (Ki = 0
+  // therefore drops it).
   void configure(const PidGains& gains, uint16_t dt_ms, int32_t integral_limit_milli,
                  int16_t output_limit_pwm, bool conditional_integration);
-  // New gains without an output bump from the integral: the stored I term is
-  // kept, re-clamped to the changed Ki * limit (Ki = 0 therefore drops it).
-  void set_gains(const PidGains& gains);
   // Zero the integral and take e as the previous error (no derivative kick).
   void reset(int16_t error_permille);
   // The error jumped for a reason that is not motion (the line found again
@@ -65,6 +65,7 @@ class Pid {
   int16_t step(int16_t error_permille);
 
   // For tests and tools (host): the terms in PWM.
+  int32_t i_term_q8() const { return i_term_; }  // 1/256 PWM
   float i_term_pwm() const { return static_cast<float>(i_term_) / (1 << kFracBits); }
   float i_term_limit_pwm() const { return static_cast<float>(i_limit_) / (1 << kFracBits); }
   float kp_per_permille() const {
@@ -72,8 +73,6 @@ class Pid {
   }
 
  private:
-  uint16_t dt_ms_ = 0;  // zero-initialised: a Pid in .bss needs no flash image
-  int32_t integral_limit_milli_ = 0;
   Gain kp_{};     // 1/256 PWM per permille
   Gain ki_dt_{};  // 1/256 PWM per permille and step (Ki T_s)
   Gain kd_dt_{};  // 1/256 PWM per permille change (Kd / T_s)

@@ -60,7 +60,9 @@ class Pilot {
   void stop();   // motors coast; sensors are still processed
   bool running() const { return running_; }
 
-  PilotOutputs tick(const PilotInputs& in);
+  // The outputs stay valid until the next tick (kept in the pilot, not copied).
+  const PilotOutputs& tick(const PilotInputs& in);
+  const PilotOutputs& outputs() const { return out_; }
 
   const Config& config() const { return *cfg_; }
   const Calibration& calibration() const { return *cal_; }
@@ -86,6 +88,7 @@ class Pilot {
   Range last_range_{};  // NoEcho until the first ping
   bool was_following_ = false;  // the last tick drove with the line controller
   bool line_was_seen_ = false;  // the last tick's estimate saw the line
+  PilotOutputs out_{};
 };
 
 }  // namespace lm
