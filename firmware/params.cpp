@@ -156,9 +156,10 @@ SetResult param_set_text(Settings& s, uint8_t index, const char* text) {
     if (e < 0) return SetResult::BadValue;
     raw = e;
   } else {
-    const uint8_t decimals = param_decimals(info.type);
-    if (!parse_fixed(text, decimals, &raw))  // a number with more decimals than kept is its own error
-      return decimal_places(text) > static_cast<int8_t>(decimals) ? SetResult::TooManyDecimals : SetResult::BadValue;
+    const Parse p = parse_fixed(text, param_decimals(info.type), &raw);
+    if (p == Parse::TooManyDecimals) return SetResult::TooManyDecimals;  // its own error, not "bad value"
+    if (p == Parse::TooLarge) return SetResult::OutOfRange;
+    if (p != Parse::Ok) return SetResult::BadValue;
   }
   return param_set_raw(s, index, raw) ? SetResult::Ok : SetResult::OutOfRange;
 }

@@ -66,17 +66,18 @@ Text& Text::put_i32(int32_t v) {
 }
 
 Text& Text::put_fixed(int32_t v, uint8_t decimals) {
-  if (decimals == 0) return put_i32(v);
-  uint32_t scale = 1;
-  for (uint8_t i = 0; i < decimals; ++i) scale *= 10;
-  uint32_t mag = v < 0 ? static_cast<uint32_t>(-(v + 1)) + 1u : static_cast<uint32_t>(v);
   if (v < 0) put('-');
-  put_u32(mag / scale).put('.');
-  uint32_t frac = mag % scale;
-  for (uint32_t s = scale / 10; s > 0; s /= 10) {
-    put(static_cast<char>('0' + frac / s));
-    frac %= s;
-  }
+  char digits[11];
+  Text d(digits, sizeof digits);
+  d.put_u32(v < 0 ? static_cast<uint32_t>(-(v + 1)) + 1u : static_cast<uint32_t>(v));
+  const uint8_t n = d.size();
+  const int8_t before = static_cast<int8_t>(n - decimals);  // digits before the point
+  if (before <= 0) put('0');
+  for (int8_t i = 0; i < before; ++i) put(digits[i]);
+  if (decimals == 0) return *this;
+  put('.');
+  for (int8_t z = before; z < 0; ++z) put('0');  // "5" with 3 decimals is 0.005
+  for (uint8_t i = before < 0 ? 0 : static_cast<uint8_t>(before); i < n; ++i) put(digits[i]);
   return *this;
 }
 
@@ -129,47 +130,37 @@ Text& Text::end_line() {
   return *this;
 }
 
-bool parse_fixed(const char* s, uint8_t decimals, int32_t* out) {
-  bool negative = false;
-  if (*s == '-' || *s == '+') negative = *s++ == '-';
-  const uint32_t kMax = 2000000000UL;
+Parse parse_fixed(const char* s, uint8_t decimals, int32_t* out) {
+  const bool negative = *s == '-';
+  if (*s == '-' || *s == '+') ++s;
   uint32_t value = 0;
-  uint8_t int_digits = 0;
-  for (; *s >= '0' && *s <= '9'; ++s, ++int_digits) {
-    if (value > (kMax - 9) / 10) return false;
-    value = value * 10 + static_cast<uint32_t>(*s - '0');
-  }
-  uint8_t frac_digits = 0;
-  if (*s == '.') {
-    ++s;
-    for (; *s >= '0' && *s <= '9'; ++s, ++frac_digits) {
-      if (frac_digits >= decimals) return false;
-      if (value > (kMax - 9) / 10) return false;
-      value = value * 10 + static_cast<uint32_t>(*s - '0');
+  int8_t places = -1;  // digits after the point; -1: no point yet
+  bool digits = false, too_many = false, too_large = false;
+  for (; *s; ++s) {
+    if (*s == '.' && places < 0) {
+      places = 0;
+      continue;
     }
-    if (frac_digits == 0 && int_digits == 0) return false;
+    const uint8_t d = static_cast<uint8_t>(*s - '0');
+    if (d > 9) return Parse::NotANumber;
+    digits = true;
+    if (places >= 0 && ++places > static_cast<int8_t>(decimals)) {
+      too_many = true;
+      places = static_cast<int8_t>(decimals);  // keep reading: junk later still makes it not a number
+      continue;
+    }
+    if (value > 200000000UL) too_large = true;
+    else value = value * 10 + d;
   }
-  if (*s != '\0' || (int_digits == 0 && frac_digits == 0)) return false;
-  for (; frac_digits < decimals; ++frac_digits) {
-    if (value > kMax / 10) return false;
+  if (!digits) return Parse::NotANumber;
+  if (too_many) return Parse::TooManyDecimals;
+  for (int8_t p = places < 0 ? 0 : places; p < static_cast<int8_t>(decimals); ++p) {
+    if (value > 200000000UL) too_large = true;
     value *= 10;
   }
+  if (too_large || value > 2000000000UL) return Parse::TooLarge;
   *out = negative ? -static_cast<int32_t>(value) : static_cast<int32_t>(value);
-  return true;
-}
-
-int8_t decimal_places(const char* s) {
-  if (*s == '-' || *s == '+') ++s;
-  uint8_t digits = 0;
-  int8_t places = -1;
-  for (; *s; ++s) {
-    if (*s == '.' && places < 0) places = 0;
-    else if (*s < '0' || *s > '9' || places >= 100) return -1;
-    else if (places >= 0) ++places;
-    else ++digits;
-  }
-  if (digits == 0 && places <= 0) return -1;
-  return places < 0 ? 0 : places;
+  return Parse::Ok;
 }
 
 const char* flash_string_at(const char* p, uint8_t index, uint8_t count) {

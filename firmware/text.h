@@ -46,12 +46,11 @@ class Text {
 };
 
 // Parses an optionally signed decimal with at most `decimals` fraction digits
-// into value * 10^decimals. Rejects empty strings, junk, more fraction digits
-// than allowed, and magnitudes beyond +-2e9.
-bool parse_fixed(const char* s, uint8_t decimals, int32_t* out);
-// Fraction digits of a well-formed decimal ("12.345" -> 3, "12" -> 0), or -1
-// when s is not a number at all: tells "too many decimals" from "not a number".
-int8_t decimal_places(const char* s);
+// into value * 10^decimals; *out is written only on Ok. Not a number: empty,
+// junk, no digit; TooManyDecimals: a number with more fraction digits than
+// allowed; TooLarge: magnitude beyond 2e9.
+enum class Parse : uint8_t { Ok = 0, NotANumber, TooManyDecimals, TooLarge };
+Parse parse_fixed(const char* s, uint8_t decimals, int32_t* out);
 
 // The index-th of `count` NUL-separated strings in flash ("a\0bc\0d", 1 -> "bc"),
 // "?" when index >= count.

@@ -41,20 +41,24 @@ TEST(Text, Hex) {
 }
 
 TEST(Text, ParseFixedTable) {
-  struct Case { const char* s; uint8_t d; bool ok; int32_t v; };
+  using P = lm::Parse;
+  struct Case { const char* s; uint8_t d; P r; int32_t v; };
   const Case cases[] = {
-      {"4.8", 3, true, 4800},   {"5", 3, true, 5000},     {"-0.5", 3, true, -500},
-      {"+2.25", 3, true, 2250}, {".5", 3, true, 500},     {"1.", 3, true, 1000},
-      {"0.001", 3, true, 1},    {"20.5", 1, true, 205},   {"150", 0, true, 150},
-      {"", 3, false, 0},        {"-", 3, false, 0},       {".", 3, false, 0},
-      {"4.8x", 3, false, 0},    {"abc", 3, false, 0},     {"1.2345", 3, false, 0},
-      {"1.5", 0, false, 0},     {"1e3", 3, false, 0},     {"99999999999", 0, false, 0},
-      {"3000000", 3, false, 0}, {"1 2", 0, false, 0},     {"--1", 0, false, 0},
+      {"4.8", 3, P::Ok, 4800},   {"5", 3, P::Ok, 5000},     {"-0.5", 3, P::Ok, -500},
+      {"+2.25", 3, P::Ok, 2250}, {".5", 3, P::Ok, 500},     {"1.", 3, P::Ok, 1000},
+      {"0.001", 3, P::Ok, 1},    {"20.5", 1, P::Ok, 205},   {"150", 0, P::Ok, 150},
+      {"2000000000", 0, P::Ok, 2000000000}, {"-2000000", 3, P::Ok, -2000000000},
+      {"", 3, P::NotANumber, 0},        {"-", 3, P::NotANumber, 0},       {".", 3, P::NotANumber, 0},
+      {"4.8x", 3, P::NotANumber, 0},    {"abc", 3, P::NotANumber, 0},     {"1.2345", 3, P::TooManyDecimals, 0},
+      {"1.5", 0, P::TooManyDecimals, 0}, {"1e3", 3, P::NotANumber, 0},     {"99999999999", 0, P::TooLarge, 0},
+      {"3000000", 3, P::TooLarge, 0},   {"1 2", 0, P::NotANumber, 0},     {"--1", 0, P::NotANumber, 0},
+      {"1.2.3", 3, P::NotANumber, 0},   {"1.23x4", 1, P::NotANumber, 0},  {"2000000001", 0, P::TooLarge, 0},
+      {"120.5555", 3, P::TooManyDecimals, 0}, {"00000000000000000001", 0, P::Ok, 1},
   };
   for (const auto& c : cases) {
     int32_t v = -12345;
-    EXPECT_EQ(lm::parse_fixed(c.s, c.d, &v), c.ok) << '"' << c.s << '"';
-    if (c.ok) EXPECT_EQ(v, c.v) << '"' << c.s << '"';
+    EXPECT_EQ(lm::parse_fixed(c.s, c.d, &v), c.r) << '"' << c.s << '"';
+    if (c.r == P::Ok) EXPECT_EQ(v, c.v) << '"' << c.s << '"';
     else EXPECT_EQ(v, -12345) << "output untouched on failure";
   }
 }
