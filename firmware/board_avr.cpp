@@ -46,10 +46,8 @@ void apply_periods(uint16_t tick_ms, uint16_t ping_ms) {
 }
 
 void append_status(lm::Text& t) {
-  t.put_flash(LM_F(" stack=")).put_u32(hal::stack_unused());
-  t.put_flash(LM_F(" work=")).put_u32(lm::work_meter.last_us()).put('/').put_u32(lm::work_meter.max_us());
-  t.put_flash(LM_F("us miss=")).put_u32(hal::ticks_missed());
-  t.put_flash(LM_F(" rxov=")).put_u32(hal::uart_rx_overruns());
+  t.format(LM_F(" stack=%u work=%u/%uus"), hal::stack_unused(), lm::work_meter.last_us(), lm::work_meter.max_us(), 0);
+  t.format(LM_F(" miss=%u rxov=%u"), hal::ticks_missed(), hal::uart_rx_overruns());
 }
 
 }  // namespace board

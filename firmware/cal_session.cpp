@@ -63,7 +63,7 @@ bool CalSession::finish_black(Calibration* cal) {
            reinterpret_cast<Arg>(s == 0 ? LM_F("left") : LM_F("right")));
   if (check.status == CalStatus::Noisy) {
     t.format(LM_F(" %s sd=%1 (need < %u)"), reinterpret_cast<Arg>(white ? LM_F("white") : LM_F("black")),
-             surface.sigma_x10(), limits.max_sigma_lsb);
+             surface.sigma_x10(), limits.max_sigma_lsb, 0);
   } else {
     t.format(LM_F(" white=%u black=%u"), calibrator_.white(s).mean(), calibrator_.black(s).mean());
     if (check.status == CalStatus::Inverted) t.put_flash(LM_F(" (black must read higher)"));

@@ -107,7 +107,7 @@ void Commands::status(App& app, const char*, const char*) {
   t.format(LM_F("OK state=%s ee=%s cal=%s"),
            reinterpret_cast<Arg>(state_flash_name(app.pilot_.fsm().state(), app.pilot_.running())),
            reinterpret_cast<Arg>(load_result_flash_name(app.store_.last_load())),
-           reinterpret_cast<Arg>(cal_source_name(app)));
+           reinterpret_cast<Arg>(cal_source_name(app)), 0);
   if (app.store_.saving()) t.put_flash(LM_F(" saving"));
   if (app.streaming_) t.put_flash(LM_F(" streaming"));
   t.format(LM_F(" drops=%u"), app.drops_);
@@ -158,7 +158,7 @@ void Commands::set(App& app, const char* name, const char* value) {
     ParamInfo info;
     param_info(index, &info);
     t.format(LM_F("ERR too many decimals in '%r' for %r (at most %u)"), reinterpret_cast<Arg>(value),
-             reinterpret_cast<Arg>(name), param_decimals(info.type));
+             reinterpret_cast<Arg>(name), param_decimals(info.type), 0);
   } else {
     t.format(LM_F("ERR bad value '%r' for %r: expected "), reinterpret_cast<Arg>(value), reinterpret_cast<Arg>(name));
     param_format_range(t, index);
@@ -166,7 +166,7 @@ void Commands::set(App& app, const char* name, const char* value) {
   send(t);
 }
 
-static void put_levels(Text& t, const SensorCal& c) { t.format(LM_F("%u/%u/%u"), c.white, c.black, c.threshold); }
+static void put_levels(Text& t, const SensorCal& c) { t.format(LM_F("%u/%u/%u"), c.white, c.black, c.threshold, 0); }
 
 void Commands::cal(App& app, const char* word, const char*) {
   if (!word) {

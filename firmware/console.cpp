@@ -18,6 +18,9 @@ void say(const char* f, Arg a, Arg b, Arg c, Arg d) {
   t.format(f, a, b, c, d);
   send(t);
 }
+void say(const char* f, Arg a, Arg b) { say(f, a, b, 0, 0); }
+void say(const char* f, Arg a) { say(f, a, 0, 0, 0); }
+void say(const char* f) { say(f, 0, 0, 0, 0); }
 
 void Console::feed(uint8_t c) {
   if (accepts_input()) pending_ = reader_.feed(c);

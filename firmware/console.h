@@ -20,7 +20,11 @@ namespace lm {
 constexpr uint8_t kLineMax = 96;  // longest line but `status` and telemetry rows (stack buffers)
 
 // One line, formatted (Text::format) and written whole, waiting for the UART.
-void say(const char* flash_fmt, Arg a = 0, Arg b = 0, Arg c = 0, Arg d = 0);
+// The overloads keep call sites short: no zeros loaded for unused arguments.
+void say(const char* flash_fmt, Arg a, Arg b, Arg c, Arg d);
+void say(const char* flash_fmt, Arg a, Arg b);
+void say(const char* flash_fmt, Arg a);
+void say(const char* flash_fmt);
 // Ends the line and writes it, waiting for the UART.
 void send(Text& t);
 

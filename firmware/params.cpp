@@ -180,7 +180,7 @@ void param_format_range(Text& out, uint8_t index) {
     out.put_flash(enum_names(info.enum_id));
     return;
   }
-  out.put_i32(info.min).put("..").put_i32(info.max);
+  out.format(LM_F("%d..%d"), static_cast<uint16_t>(info.min), static_cast<uint16_t>(info.max));
 }
 
 }  // namespace lm

@@ -1,77 +1,55 @@
 #include "telemetry.h"
 
+#include "contract/telemetry.h"
 #include "hal/progmem.h"
 #include "names.h"
 
 namespace lm {
 namespace {
 
-LM_FLASH_STRING(kHeader, "t_ms,raw_l,raw_r,filt_l,filt_r,echo_us,dist_mm,state,seen,err,u,pwm_l,pwm_r,dir\n");
-LM_FLASH_STRING(kNone, "none");
-LM_FLASH_STRING(kNoResp, "noresp");
-LM_FLASH_STRING(kStuck, "stuck");
-LM_FLASH_STRING(kTooClose, "<20");
-LM_FLASH_STRING(kTooFar, ">4000");
-LM_FLASH_STRING(kFault, "fault");
+// In EchoStatus order, then RangeStatus order (0 = no echo: "none").
+LM_FLASH_STRING(kEchoWords, "\0none\0noresp\0stuck");
+LM_FLASH_STRING(kRangeWords, "none\0\0<20\0>4000\0fault");
 
 void put_echo(Text& out, const EchoSample& e) {
-  switch (e.status) {
-    case EchoStatus::Ok: out.put_u32(e.width_us); break;
-    case EchoStatus::NoEcho: out.put_flash(kNone); break;
-    case EchoStatus::NoResponse: out.put_flash(kNoResp); break;
-    case EchoStatus::StuckHigh: out.put_flash(kStuck); break;
-  }
+  if (e.status == EchoStatus::Ok) out.put_u16(e.width_us);
+  else out.put_flash(flash_string_at(kEchoWords, static_cast<uint8_t>(e.status), 4));
 }
 
 void put_range(Text& out, const Range& r) {
-  switch (r.status) {
-    case RangeStatus::Ok: out.put_u32(r.distance_mm); break;
-    case RangeStatus::TooClose: out.put_flash(kTooClose); break;
-    case RangeStatus::TooFar: out.put_flash(kTooFar); break;
-    case RangeStatus::NoEcho: out.put_flash(kNone); break;
-    case RangeStatus::Fault: out.put_flash(kFault); break;
-  }
-}
-
-char dir_letter(int16_t pwm, bool brake) {
-  if (brake) return 'B';
-  if (pwm > 0) return 'F';
-  if (pwm < 0) return 'R';
-  return 'C';
-}
-
-uint8_t duty(int16_t pwm, bool brake) {
-  if (brake) return 255;
-  return static_cast<uint8_t>(pwm < 0 ? -pwm : pwm);
+  if (r.status == RangeStatus::Ok) out.put_u16(r.distance_mm);
+  else out.put_flash(flash_string_at(kRangeWords, static_cast<uint8_t>(r.status), 5));
 }
 
 }  // namespace
 
-void telemetry_header(Text& out) { out.put_flash(kHeader); }
+void telemetry_header(Text& out) { out.put_flash(LM_F(LM_TELEMETRY_HEADER "\n")); }
 
 void telemetry_row(Text& out, uint32_t t_ms, uint16_t raw_l, uint16_t raw_r, const PilotOutputs& p,
                    const EchoSample* echoes, uint8_t echo_count, uint16_t speed_cm_s) {
-  out.put_u32(t_ms).put(',').put_u32(raw_l).put(',').put_u32(raw_r).put(',');
-  out.put_u32(p.left_filtered).put(',').put_u32(p.right_filtered).put(',');
+  out.put_u32(t_ms);
+  const uint16_t adc[4] = {raw_l, raw_r, p.left_filtered, p.right_filtered};
+  for (uint8_t i = 0; i < 4; ++i) out.put(',').put_u16(adc[i]);
+  out.put(',');
   if (echo_count == 0) out.put('-');
-  for (uint8_t i = 0; i < echo_count; ++i) {
-    if (i) out.put(';');
-    put_echo(out, echoes[i]);
-  }
+  for (uint8_t i = 0; i < echo_count; ++i) put_echo(i ? out.put(';') : out, echoes[i]);
   out.put(',');
   // The distance of each of those pings as the firmware converted it (the
   // latest one, kept, when none ended this tick).
   if (echo_count == 0) put_range(out, p.range);
-  for (uint8_t i = 0; i < echo_count; ++i) {
-    if (i) out.put(';');
-    put_range(out, echo_to_range(echoes[i], speed_cm_s));
-  }
-  out.put(',').put_flash(state_flash_name(p.state, p.running));
-  out.put(',').put(p.line.seen ? '1' : '0');
-  out.put(',').put_i32(p.line.error_permille).put(',').put_i32(p.u_pwm);
+  for (uint8_t i = 0; i < echo_count; ++i) put_range(i ? out.put(';') : out, echo_to_range(echoes[i], speed_cm_s));
+  out.format(LM_F(",%s,%u,%d,%d"), reinterpret_cast<Arg>(state_flash_name(p.state, p.running)), p.line.seen ? 1 : 0,
+             static_cast<uint16_t>(p.line.error_permille), static_cast<uint16_t>(p.u_pwm));
+  // Duty per wheel (255 while braking), then the direction letters.
   const MotorCommand& c = p.command;
-  out.put(',').put_u32(duty(c.left_pwm, c.brake)).put(',').put_u32(duty(c.right_pwm, c.brake));
-  out.put(',').put(dir_letter(c.left_pwm, c.brake)).put(dir_letter(c.right_pwm, c.brake)).put('\n');
+  const int16_t pwm[2] = {c.left_pwm, c.right_pwm};
+  char dir[3] = {',', 0, 0};
+  for (uint8_t i = 0; i < 2; ++i) {
+    const int16_t v = pwm[i];
+    out.put(',').put_u16(c.brake ? 255 : static_cast<uint16_t>(v < 0 ? -v : v));
+    dir[1 + i] = c.brake ? 'B' : (v > 0 ? 'F' : (v < 0 ? 'R' : 'C'));
+  }
+  out.put(dir[0]).put(dir[1]).put(dir[2]).put('\n');
 }
 
 }  // namespace lm

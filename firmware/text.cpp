@@ -33,14 +33,9 @@ Text& Text::put_flash(const char* s) {
 // cycles per digit (the telemetry row alone took ~1.5 ms that way).
 static const uint16_t kPowersOfTen[] LM_FLASH = {10000, 1000, 100, 10, 1};
 
-Text& Text::put_u32(uint32_t v) {
-  uint8_t first = 0;  // index of the first power to print; 1 = exactly four digits
-  if (v > 0xFFFF) {   // rare (times, large values): the digits above 10^4, then four more
-    put_u32(v / 10000UL);
-    v %= 10000UL;
-    first = 1;
-  }
-  uint16_t w = static_cast<uint16_t>(v);
+// The digits of w from power kPowersOfTen[first] down; with first = 1 exactly
+// four, leading zeros included (the low part of a 32-bit value).
+Text& Text::put_digits(uint16_t w, uint8_t first) {
   bool started = first != 0;
   for (uint8_t i = first; i < 5; ++i) {
     const uint16_t p = lm_flash_u16(&kPowersOfTen[i]);
@@ -55,6 +50,20 @@ Text& Text::put_u32(uint32_t v) {
     }
   }
   return *this;
+}
+
+Text& Text::put_u16(uint16_t v) { return put_digits(v, 0); }
+
+Text& Text::put_u32(uint32_t v) {
+  if (v <= 0xFFFF) return put_digits(static_cast<uint16_t>(v), 0);
+  // Rare (times, large values): the digits above 10^4, then four more.
+  put_u32(v / 10000UL);
+  return put_digits(static_cast<uint16_t>(v % 10000UL), 1);
+}
+
+Text& Text::put_i16(int16_t v) {
+  if (v < 0) put('-');
+  return put_digits(static_cast<uint16_t>(v < 0 ? -v : v), 0);  // -(-32768) as uint16 is 32768
 }
 
 Text& Text::put_i32(int32_t v) {
@@ -106,8 +115,8 @@ Text& Text::format(const char* f, Arg a, Arg b, Arg c, Arg d) {
     const Arg v = next < 4 ? args[next] : 0;
     ++next;
     switch (ch) {
-      case 'u': put_u32(static_cast<uint16_t>(v)); break;
-      case 'd': put_i32(static_cast<int16_t>(v)); break;
+      case 'u': put_u16(static_cast<uint16_t>(v)); break;
+      case 'd': put_i16(static_cast<int16_t>(v)); break;
       case '1': put_fixed(static_cast<int16_t>(v), 1); break;
       case 'x': put_hex16(static_cast<uint16_t>(v)); break;
       case 'h': put_hex8(static_cast<uint8_t>(v)); break;
@@ -121,6 +130,9 @@ Text& Text::format(const char* f, Arg a, Arg b, Arg c, Arg d) {
   }
   return *this;
 }
+
+Text& Text::format(const char* f, Arg a, Arg b) { return format(f, a, b, 0, 0); }
+Text& Text::format(const char* f, Arg a) { return format(f, a, 0, 0, 0); }
 
 Text& Text::end_line() {
   if (cap_ < 2) return *this;

@@ -23,6 +23,8 @@ class Text {
   Text& put(char c);
   Text& put(const char* s);
   Text& put_flash(const char* flash_s);
+  Text& put_u16(uint16_t v);
+  Text& put_i16(int16_t v);
   Text& put_u32(uint32_t v);
   Text& put_i32(int32_t v);
   Text& put_fixed(int32_t v, uint8_t decimals);  // decimals 0..3
@@ -31,7 +33,9 @@ class Text {
   // Flash text with % fields filled from a..d in order: %u unsigned, %d signed,
   // %1 signed with one decimal (25 -> 2.5), %x four hex digits, %h two, %s a
   // flash string, %r a RAM string. Any other character after % is printed.
-  Text& format(const char* flash_fmt, Arg a = 0, Arg b = 0, Arg c = 0, Arg d = 0);
+  Text& format(const char* flash_fmt, Arg a, Arg b, Arg c, Arg d);
+  Text& format(const char* flash_fmt, Arg a, Arg b);  // short call sites: no zeros to load
+  Text& format(const char* flash_fmt, Arg a);
   // Terminates the line with '\n', overwriting the last character if full.
   Text& end_line();
   const char* c_str() const { return buf_; }
@@ -39,6 +43,8 @@ class Text {
   bool overflowed() const { return overflow_; }
 
  private:
+  Text& put_digits(uint16_t w, uint8_t first);
+
   char* buf_;
   uint8_t cap_;
   uint8_t len_ = 0;
