@@ -1,6 +1,7 @@
 #include "cal_session.h"
 
 #include "console.h"
+#include "core/compiler.h"
 #include "hal/progmem.h"
 #include "names.h"
 
@@ -41,7 +42,7 @@ static void put_levels(Text& t, const char* side, const SensorCal& c) {
   t.format(LM_F("%s=%u/%u/%u"), reinterpret_cast<Arg>(side), c.white, c.black, c.threshold);
 }
 
-bool CalSession::finish_black(Calibration* cal) {
+LM_NOCLONE bool CalSession::finish_black(Calibration* cal) {
   const CalLimits limits;
   Calibration result = *cal;
   const CalCheck check = calibrator_.verify(limits, &result);

@@ -1,10 +1,11 @@
 #include "text.h"
 
+#include "core/compiler.h"
 #include "hal/progmem.h"
 
 namespace lm {
 
-Text::Text(char* buf, uint8_t capacity) : buf_(buf), cap_(capacity) {
+LM_NOINLINE Text::Text(char* buf, uint8_t capacity) : buf_(buf), cap_(capacity) {
   if (cap_ > 0) buf_[0] = '\0';
 }
 

@@ -11,6 +11,8 @@
 #pragma once
 #include <stdint.h>
 
+#include "core/compiler.h"
+
 namespace lm {
 
 // A format() argument: a number, or a pointer for %s and %r (16 bits on the
@@ -19,7 +21,7 @@ using Arg = uintptr_t;
 
 class Text {
  public:
-  Text(char* buf, uint8_t capacity);  // capacity includes the terminating NUL
+  LM_NOINLINE Text(char* buf, uint8_t capacity);  // capacity includes the terminating NUL (one copy: LTO would paste it ~30 times)
   Text& put(char c);
   Text& put(const char* s);
   Text& put_flash(const char* flash_s);

@@ -1,5 +1,6 @@
 #include "core/calibration.h"
 
+#include "core/compiler.h"
 #include "core/fixed_point.h"
 
 namespace lm {
@@ -47,17 +48,17 @@ uint32_t SurfaceAccumulator::variance_x100() const {
 
 uint16_t SurfaceAccumulator::sigma_x10() const { return isqrt32(variance_x100()); }
 
-void Calibrator::reset() {
-  for (uint8_t i = 0; i < 2; ++i) {
-    white_[i].reset();
-    black_[i].reset();
-  }
+// Clears n accumulators in a row (all-zero is the empty state).
+LM_NOINLINE static void clear(SurfaceAccumulator* a, uint8_t n) {
+  for (uint8_t i = 0; i < n; ++i) a[i].reset();
 }
 
-void Calibrator::reset_black() {
-  black_[0].reset();
-  black_[1].reset();
+void Calibrator::reset() {
+  clear(white_, 2);
+  clear(black_, 2);
 }
+
+void Calibrator::reset_black() { clear(black_, 2); }
 
 void Calibrator::add_white(uint16_t left, uint16_t right) {
   white_[0].add(left);

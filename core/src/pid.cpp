@@ -1,11 +1,12 @@
 #include "core/pid.h"
 
+#include "core/compiler.h"
 #include "core/fixed_point.h"
 
 namespace lm {
 namespace {
 
-int32_t clamp_term(int32_t v, int32_t limit) { return v < -limit ? -limit : (v > limit ? limit : v); }
+LM_NOINLINE int32_t clamp_term(int32_t v, int32_t limit) { return v < -limit ? -limit : (v > limit ? limit : v); }
 
 }  // namespace
 
@@ -57,7 +58,7 @@ void Pid::reset(int16_t error_permille) {
   saturated_high_ = saturated_low_ = false;
 }
 
-int16_t Pid::step(int16_t error_permille) {
+LM_NOCLONE int16_t Pid::step(int16_t error_permille) {
   const int16_t e = static_cast<int16_t>(
       clamp32(error_permille, -Limits::kMaxErrorPermille, Limits::kMaxErrorPermille));
 
