@@ -1,5 +1,6 @@
 # core: portable logic, compiled for the ATmega328P and for the host.
 set(LM_CORE_SOURCES
+  src/auto_cal.cpp
   src/calibration.cpp
   src/fixed_point.cpp
   src/line_estimator.cpp
@@ -7,6 +8,9 @@ set(LM_CORE_SOURCES
   src/obstacle_fsm.cpp
   src/pid.cpp
   src/pilot.cpp
+  src/relay_tune.cpp
+  src/robot_model.cpp
+  src/sensor_watch.cpp
   src/ultrasonic.cpp
   src/ziegler_nichols.cpp)
 

@@ -7,12 +7,20 @@
 #include "telemetry.h"
 
 namespace lm {
+namespace {
 
-static void put_reset_flags(Text& t, uint8_t flags) {
+constexpr uint8_t kNoteRoom = 56;      // TX room before a note is printed (it then never waits long)
+constexpr uint8_t kTestPwm = 120;      // bring-up: each motor at this duty...
+constexpr uint16_t kTestStepMs = 600;  // ...this long, each way
+constexpr uint16_t kSensorsMs = 3000;  // `test sensors`: readings for this long, 4 per second
+
+void put_reset_flags(Text& t, uint8_t flags) {
   if (flags == 0) t.put('-');
   for (uint8_t i = 0; i < 4; ++i)
     if (flags & (1 << i)) t.put_flash(flash_string_at(LM_F("PORF \0EXTRF \0BORF \0WDRF "), i, 4));
 }
+
+}  // namespace
 
 void App::boot(uint8_t reset_flags) {
   load_defaults(&settings_);
@@ -22,7 +30,7 @@ void App::boot(uint8_t reset_flags) {
 
   char buf[kLineMax];
   Text t(buf, sizeof buf);
-  t.put_flash(LM_F("# LineMaster 0.1.0 reset="));
+  t.put_flash(LM_F("# LineMaster 0.2.0 reset="));
   put_reset_flags(t, reset_flags);
   send(t);
   Text e(buf, sizeof buf);
@@ -33,72 +41,149 @@ void App::boot(uint8_t reset_flags) {
 }
 
 void App::apply_settings() {
-  pilot_.configure(settings_.config, settings_.cal);
+  pilot_.configure(settings_.config, settings_.cal, settings_.robot);
   board::apply_periods(settings_.config.tick_ms, settings_.config.ping_period_ms);
 }
 
 void App::stop_now() {
   pilot_.stop();
+  test_ = Test::None;
   const MotorCommand coast = kCoast;  // a copy on the stack: kCoast's address would put it in .data (RAM)
   board::motors_write(coast);         // now, not at the next tick
 }
 
 void App::begin_save() {
-  if (!store_.begin_save(settings_)) say(LM_F("ERR busy: saving"));
+  if (!store_.begin_save(settings_)) note(Note::SaveBusy);
   // "OK saved" follows from poll() once the last byte is written
 }
 
-void App::start_cal(CalSession::Phase phase, bool save_after) { cal_.begin(phase, save_after); }
+void App::note(Note n) {
+  if (note_count_ < kNotes) ++note_count_;
+  notes_[note_count_ - 1] = static_cast<uint8_t>(n);  // full: the newest replaces the last
+}
+
+bool App::led_on() const { return cal_.led_on(settings_.config.tick_ms); }
 
 void App::poll() {
+  // `stop` acts the moment its line is in, even while a listing is being
+  // sent or the line waits for room to answer; the reply comes in its turn.
+  if (console_.pending_is(LM_F("stop"))) stop_now();
   if (store_.finished()) say(LM_F("OK saved %u B crc=%x"), record_size(), store_.saved_crc());
+  if (note_count_ > 0 && board::serial_room() >= kNoteRoom && !console_.listing()) {
+    const Note n = static_cast<Note>(notes_[0]);
+    for (uint8_t i = 1; i < note_count_; ++i) notes_[i - 1] = notes_[i];
+    --note_count_;
+    say_note(n);
+  }
   char* words[3];
   if (const uint8_t n = console_.take_line(words)) Commands::run(*this, n, words);
-  if (console_.continue_listing(settings_)) streaming_ = true;
+  if (console_.continue_listing(settings_)) stream_ = stream_ == Stream::Off ? Stream::Csv : stream_;
+}
+
+void App::say_note(Note n) {
+  switch (n) {
+    case Note::Cal: return cal_.say_result(settings_.cal);
+    case Note::Stopped: return Commands::say_stopped(*this);
+    case Note::SaveBusy: return say(LM_F("ERR busy: saving"));
+    case Note::ButtonStop: return say(LM_F("# button: stop"));
+    case Note::ButtonBusy: return say(LM_F("# button: busy, ignored"));
+    case Note::ButtonGo: return say(LM_F("# button: go"));
+    case Note::ButtonCal: return say(LM_F("# button: cal auto"));
+    case Note::Test: return Commands::say_test(*this);
+  }
 }
 
 void App::button(bool down) {
   const ButtonGesture::Event e =
-      button_.update(down, pilot_.running(), ButtonGesture::long_ticks(settings_.config.tick_ms));
+      button_.update(down, pilot_.running() || test_ != Test::None, ButtonGesture::long_ticks(settings_.config.tick_ms));
   if (e == ButtonGesture::Event::None) return;
   if (e == ButtonGesture::Event::Stop) {
     stop_now();
-    return say(LM_F("# button: stop"));
+    return note(Note::ButtonStop);
   }
-  if (store_.saving() || cal_.active()) return say(LM_F("# button: busy, ignored"));
+  if (store_.saving() || cal_.active()) return note(Note::ButtonBusy);
   if (e == ButtonGesture::Event::Long) {
-    pilot_.start();
-    return say(LM_F("# button: go"));
+    pilot_.start(Pilot::Mode::Follow);
+    return note(Note::ButtonGo);
   }
-  const bool black = cal_.white_done() && !cal_.black_done();
-  start_cal(black ? CalSession::Phase::Black : CalSession::Phase::White, black);
-  say(black ? LM_F("# button: cal black") : LM_F("# button: cal white"));
+  // A short press calibrates: `cal auto`, saved when it is verified.
+  save_after_cal_ = true;
+  pilot_.start_auto_cal(cal_.calibrator(), &settings_.cal, &settings_.robot);
+  note(Note::ButtonCal);
+}
+
+void App::finished(const PilotOutputs& out) {
+  stopped_ = out.stopped;
+  fault_ = out.fault;
+  const AutoCal& a = pilot_.auto_cal();
+  if (out.stopped == Stop::CalDone || (out.stopped == Stop::CalFailed && a.step() == AutoCal::Step::LostLine)) {
+    cal_source_ = CalSource::Measured;  // the levels were verified and applied
+    apply_settings();
+  }
+  if (out.stopped == Stop::CalDone || out.stopped == Stop::CalFailed) {
+    cal_.show_result(out.stopped == Stop::CalDone, settings_.config.tick_ms);
+    if (out.stopped == Stop::CalDone && save_after_cal_) begin_save();
+    save_after_cal_ = false;
+  }
+  if (out.stopped == Stop::TuneDone) {
+    // The gains were measured at base_pwm; kept as at gain_ref_pwm (pilot.h).
+    const PidGains g = pilot_.tune().gains();
+    Config& c = settings_.config;
+    const int32_t ref = c.gain_ref_pwm, base = c.base_pwm ? c.base_pwm : 1;
+    c.kp_milli = ref ? g.kp_milli * ref / base : g.kp_milli;
+    c.ki_milli = ref ? g.ki_milli * ref / base : g.ki_milli;
+    c.kd_milli = g.kd_milli;
+    apply_settings();
+  }
+  note(Note::Stopped);
+}
+
+// Bring-up (`test motors`): one wheel at a time, forward then reverse.
+MotorCommand App::test_tick() {
+  const uint16_t step = ms_to_ticks(kTestStepMs, settings_.config.tick_ms);
+  const uint16_t t = test_ticks_++;
+  if (test_ == Test::Sensors) {
+    if (t % ms_to_ticks(250, settings_.config.tick_ms) == 0) note(Note::Test);
+    if (t >= ms_to_ticks(kSensorsMs, settings_.config.tick_ms)) test_ = Test::None;
+    return kCoast;
+  }
+  const uint8_t phase = static_cast<uint8_t>(step ? t / step : 4);
+  if (phase >= 4) {
+    test_ = Test::None;
+    note(Note::Test);
+    return kCoast;
+  }
+  if (t % step == 0) note(Note::Test);
+  const int16_t p = phase & 1 ? -static_cast<int16_t>(kTestPwm) : static_cast<int16_t>(kTestPwm);
+  return phase < 2 ? MotorCommand{p, 0, false} : MotorCommand{0, p, false};
 }
 
 MotorCommand App::tick(uint32_t now_ms, const uint16_t* left, const uint16_t* right, uint8_t n,
                        const EchoSample* echoes, uint8_t n_echoes) {
   cal_.tick_led();
-  if (cal_.add(left, right, n, &settings_.cal, settings_.config.tick_ms) == CalSession::Outcome::Verified) {
+  const CalSession::Outcome cal = cal_.add(left, right, n, &settings_.cal);
+  if (cal == CalSession::Outcome::Verified) {
     cal_source_ = CalSource::Measured;
     apply_settings();
-    if (cal_.save_after()) begin_save();
   }
+  if (cal == CalSession::Outcome::Verified || cal == CalSession::Outcome::Refused || cal == CalSession::Outcome::WhiteRefused)
+    cal_.show_result(cal == CalSession::Outcome::Verified, settings_.config.tick_ms);
+  if (cal != CalSession::Outcome::None) note(Note::Cal);
 
-  const PilotOutputs& out = pilot_.tick(PilotInputs{left, right, n, echoes, n_echoes});
-  board::motors_write(out.command);  // first: a reply or row below may wait for the UART
-  if (out.gave_up) say(LM_F("# lost: line not found within search_ms, stopped"));
-  if (streaming_) {
+  PilotOutputs out;
+  pilot_.tick(PilotInputs{left, right, n, echoes, n_echoes}, out);
+  const MotorCommand command = test_ != Test::None ? test_tick() : out.command;
+  board::motors_write(command);  // first: nothing below waits for the UART
+  if (out.stopped != Stop::None) finished(out);
+  if (stream_ != Stream::Off) {
     char buf[112];
     Text t(buf, sizeof buf);
-    telemetry_row(t, now_ms, n ? left[n - 1] : 0, n ? right[n - 1] : 0, out, echoes, n_echoes, pilot_.speed_cm_s());
-    // A row that can never fit the ring (several 5-digit echoes in one tick)
-    // is written in pieces, ending this tick ~10 ms later (the motors are
-    // already written), rather than never.
-    const bool sent = t.size() > board::kSerialWriteMax ? board::serial_write_wait(t.c_str(), t.size())
-                                                        : board::serial_write(t.c_str(), t.size());
-    if (t.overflowed() || !sent) ++drops_;
+    if (stream_ == Stream::Plot) telemetry_plot_row(t, out);
+    else telemetry_row(t, now_ms, n ? left[n - 1] : 0, n ? right[n - 1] : 0, out, echoes, n_echoes, pilot_.speed_cm_s());
+    // Never waited for: a row that does not fit the TX buffer now is dropped.
+    if (t.overflowed() || !board::serial_write(t.c_str(), t.size())) ++drops_;
   }
-  return out.command;
+  return command;
 }
 
 }  // namespace lm

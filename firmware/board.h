@@ -11,7 +11,7 @@ namespace board {
 
 uint8_t serial_room();                               // free bytes in the TX buffer
 bool serial_write(const char* s, uint8_t n);          // all or nothing, never blocks (telemetry)
-constexpr uint8_t kSerialWriteMax = 79;               // longest n serial_write can ever take (TX ring - 1)
+constexpr uint8_t kSerialWriteMax = 63;               // longest n serial_write can ever take (TX ring - 1)
 // Replies: writes all n bytes, waiting for the UART to drain as needed (at most
 // ~n * 87 us); false only if the UART stops draining.
 bool serial_write_wait(const char* s, uint8_t n);
@@ -26,5 +26,6 @@ void apply_periods(uint16_t tick_ms, uint16_t ping_ms);
 // prints anything, so a full serial buffer never delays the motors.
 void motors_write(const lm::MotorCommand& c);
 void append_status(lm::Text& out);                    // reset cause, stack, timing, overruns
+uint16_t adc_latest(uint8_t channel);                 // the last sample of a sensor (0 left, 1 right)
 
 }  // namespace board

@@ -1,6 +1,7 @@
 // board.h on the ATmega328P hal.
 #include "board.h"
 
+#include "hal/adc.h"
 #include "hal/eeprom.h"
 #include "hal/motors.h"
 #include "hal/progmem.h"
@@ -44,6 +45,8 @@ void apply_periods(uint16_t tick_ms, uint16_t ping_ms) {
   hal::tick_set_period(tick_ms);
   hal::ultrasonic_set_period(ping_ms);
 }
+
+uint16_t adc_latest(uint8_t channel) { return hal::adc_samples(channel)[0]; }
 
 void append_status(lm::Text& t) {
   t.format(LM_F(" stack=%u work=%u/%uus"), hal::stack_unused(), lm::work_meter.last_us(), lm::work_meter.max_us(), 0);

@@ -1,6 +1,7 @@
 // The serial commands (docs/serial.md): one table of name, usage, number of
-// words and handler, in flash. `help` lists it, a wrong word count answers
-// with the usage line, and each handler replies exactly once.
+// words and handler, in flash. `help` lists it, `help CMD` gives a usage line,
+// a wrong word count answers with the usage line, and each handler replies
+// exactly once (cal white/black/auto and tune when their work is done).
 //
 //   char* words[3];
 //   if (uint8_t n = console.take_line(words)) lm::Commands::run(app, n, words);
@@ -28,11 +29,17 @@ struct Commands {
   static void go(App& app, const char* a1, const char* a2);
   static void stop(App& app, const char* a1, const char* a2);
   static void stream(App& app, const char* a1, const char* a2);
+  static void tune(App& app, const char* a1, const char* a2);
   static void reset(App& app, const char* a1, const char* a2);
   static void test(App& app, const char* a1, const char* a2);
 
+  // The lines that end a procedure or say why the robot stopped (the tick
+  // queues them, the main loop prints them).
+  static void say_stopped(App& app);
+  static void say_test(App& app);
+
  private:
-  static bool busy(const App& app);  // replies "ERR busy: ..." while a save or a calibration runs
+  static bool busy(const App& app);  // replies "ERR busy: ..." while something else runs
   static const char* cal_source_name(const App& app);
 };
 

@@ -22,8 +22,20 @@ void say(const char* f, Arg a, Arg b) { say(f, a, b, 0, 0); }
 void say(const char* f, Arg a) { say(f, a, 0, 0, 0); }
 void say(const char* f) { say(f, 0, 0, 0, 0); }
 
-void Console::feed(uint8_t c) {
-  if (accepts_input()) pending_ = reader_.feed(c);
+void Console::feed(uint8_t c, bool lost) {
+  if (!accepts_input()) return;
+  if (lost) reader_.lost();
+  pending_ = reader_.feed(c);
+}
+
+bool Console::pending_is(const char* word) const {
+  if (pending_ != LineReader::Result::Line) return false;
+  const char* p = reader_.line();
+  while (*p == ' ') ++p;
+  for (char c; (c = static_cast<char>(lm_flash_byte(word))) != '\0'; ++word, ++p)
+    if (*p != c) return false;
+  while (*p == ' ') ++p;
+  return *p == '\0';
 }
 
 // Splits the line in place into space-separated words; returns their count
@@ -44,8 +56,9 @@ uint8_t Console::take_line(char* words[3]) {
   if (pending_ == LineReader::Result::None || listing_ != Listing::None || board::serial_room() < kRunRoom) return 0;
   const LineReader::Result r = pending_;
   pending_ = LineReader::Result::None;
-  if (r == LineReader::Result::TooLong) say(LM_F("ERR line too long (max 32 characters)"));
+  if (r == LineReader::Result::TooLong) say(LM_F("ERR line too long (max 28 characters)"));
   else if (r == LineReader::Result::BadByte) say(LM_F("ERR bad byte 0x%h in line; ignored"), reader_.bad_byte());
+  else if (r == LineReader::Result::Overrun) say(LM_F("ERR input overrun; line ignored"));
   else return split(reader_.line_buffer(), words);
   return 0;
 }

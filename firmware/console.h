@@ -5,7 +5,7 @@
 //
 //   lm::say(LM_F("OK saved %u B crc=%x"), size, crc);   // one line, waits for the UART
 //   lm::Console c;
-//   c.feed(byte);                                         // while c.accepts_input()
+//   c.feed(byte, lost);                                   // while c.accepts_input()
 //   char* w[3];
 //   if (uint8_t n = c.take_line(w)) run(n, w);            // from the main loop
 #pragma once
@@ -30,11 +30,14 @@ void send(Text& t);
 
 class Console {
  public:
-  static constexpr uint8_t kRunRoom = 48;  // TX room before a command runs (longer replies wait for the UART)
+  static constexpr uint8_t kRunRoom = 56;  // TX room before a command runs: replies seldom wait for the UART
   enum class Listing : uint8_t { None = 0, Params, StreamDump };
 
   bool accepts_input() const { return pending_ == LineReader::Result::None; }
-  void feed(uint8_t c);
+  void feed(uint8_t c, bool lost);  // lost: bytes were dropped before c
+  // The finished line waiting to run is this one word (spaces around it allowed).
+  bool pending_is(const char* flash_word) const;
+  bool listing() const { return listing_ != Listing::None; }
   // The finished line split in place into words, once there is room to answer
   // it: the number of words (4: more than 3), 0 when there is nothing to run.
   // Lines that were too long or held a bad byte are answered here.

@@ -36,7 +36,8 @@ lm::EchoStatus to_core(hal::EchoStatus s) {
 
 void serve_serial() {
   uint8_t c;
-  while (app.accepts_input() && hal::uart_read(&c)) app.on_byte(c);
+  bool lost;
+  while (app.accepts_input() && hal::uart_read(&c, &lost)) app.on_byte(c, lost);
   app.poll();
 }
 

@@ -11,11 +11,12 @@ namespace {
 
 #define LM_CFG(field) static_cast<uint8_t>(offsetof(Settings, config.field))
 #define LM_CAL(field) static_cast<uint8_t>(offsetof(Settings, cal.field))
+#define LM_ROB(field) static_cast<uint8_t>(offsetof(Settings, robot.field))
 
 LM_FLASH_STRING(kNames, LM_PARAM_NAMES);
 
-// One row per name of contract/params.h, in its order, which is also the
-// EEPROM record layout (bump kRecordVersion in record.h when it changes).
+// One row per name of contract/params.h, in its order. The EEPROM record is
+// the Settings image (record.h), so every byte of it has a row here.
 const ParamInfo kParams[] LM_FLASH = {
     {LM_CFG(tick_ms), ParamType::U16, EnumId::None, 10, 1000},
     {LM_CFG(ping_period_ms), ParamType::U16, EnumId::None, 20, 1000},
@@ -32,17 +33,20 @@ const ParamInfo kParams[] LM_FLASH = {
     {LM_CFG(base_pwm), ParamType::U8, EnumId::None, 0, 255},
     {LM_CFG(onoff_pwm), ParamType::U8, EnumId::None, 0, 255},
     {LM_CFG(turn_slowdown_pct), ParamType::U8, EnumId::None, 0, 100},
+    {LM_CFG(gain_ref_pwm), ParamType::U8, EnumId::None, 0, 255},
     {LM_CFG(obstacle_mm), ParamType::U16, EnumId::None, 20, 4000},
     {LM_CFG(detect_samples), ParamType::U8, EnumId::None, 1, 50},
     {LM_CFG(confirm_samples), ParamType::U8, EnumId::None, 0, 50},
     {LM_CFG(echo_forgive), ParamType::U8, EnumId::None, 0, 5},
+    {LM_CFG(near_window), ParamType::U8, EnumId::None, 0, 8},
+    {LM_CFG(avoid_tries), ParamType::U8, EnumId::None, 0, 20},
     {LM_CFG(temperature_dc), ParamType::Deci16, EnumId::None, -40, 85},
-    {LM_CFG(avoid_ms[0]), ParamType::U16, EnumId::None, 0, 10000},
-    {LM_CFG(avoid_ms[1]), ParamType::U16, EnumId::None, 0, 10000},
-    {LM_CFG(avoid_ms[2]), ParamType::U16, EnumId::None, 0, 10000},
-    {LM_CFG(avoid_ms[3]), ParamType::U16, EnumId::None, 0, 10000},
-    {LM_CFG(avoid_ms[4]), ParamType::U16, EnumId::None, 0, 10000},
-    {LM_CFG(avoid_ms[5]), ParamType::U16, EnumId::None, 0, 10000},
+    {LM_CFG(avoid_stop_ms), ParamType::U16, EnumId::None, 0, 10000},
+    {LM_CFG(avoid_reverse_mm), ParamType::U16, EnumId::None, 0, 2000},
+    {LM_CFG(avoid_turn_deg), ParamType::U16, EnumId::None, 0, 360},
+    {LM_CFG(avoid_aside_mm), ParamType::U16, EnumId::None, 0, 2000},
+    {LM_CFG(avoid_return_deg), ParamType::U16, EnumId::None, 0, 360},
+    {LM_CFG(avoid_pass_mm), ParamType::U16, EnumId::None, 0, 2000},
     {LM_CFG(avoid_pwm), ParamType::U8, EnumId::None, 0, 255},
     {LM_CFG(avoid_turn_pwm), ParamType::U8, EnumId::None, 0, 255},
     {LM_CFG(recover_ms), ParamType::U16, EnumId::None, 0, 30000},
@@ -50,20 +54,26 @@ const ParamInfo kParams[] LM_FLASH = {
     {LM_CFG(recover_radius_mm), ParamType::U16, EnumId::None, 0, 2000},
     {LM_CFG(recover_pwm), ParamType::U8, EnumId::None, 0, 255},
     {LM_CFG(recover_turn), ParamType::Enum8, EnumId::Turn, 0, 2},
-    {LM_CFG(wheel_track_mm), ParamType::U16, EnumId::None, 50, 500},
     {LM_CFG(search_pwm), ParamType::U8, EnumId::None, 0, 255},
     {LM_CFG(search_turn), ParamType::Enum8, EnumId::Turn, 0, 2},
     {LM_CFG(search_timeout_ms), ParamType::U16, EnumId::None, 0, 30000},
+    {LM_CFG(watch), ParamType::U8, EnumId::None, 0, 1},
+    {LM_ROB(spin_slow_ms), ParamType::U16, EnumId::None, 100, 30000},
+    {LM_ROB(spin_fast_ms), ParamType::U16, EnumId::None, 100, 30000},
+    {LM_ROB(trim_permille), ParamType::S16, EnumId::None, -500, 500},
+    {LM_ROB(wheel_track_mm), ParamType::U16, EnumId::None, 50, 500},
+    {LM_ROB(cal_pwm), ParamType::U8, EnumId::None, 20, 255},
+    {LM_ROB(cal_fast_pwm), ParamType::U8, EnumId::None, 20, 255},
+    {LM_ROB(measured), ParamType::U8, EnumId::None, 0, 1},
     {LM_CAL(left.white), ParamType::U16, EnumId::None, 0, 1023},
     {LM_CAL(left.black), ParamType::U16, EnumId::None, 0, 1023},
-    {LM_CAL(left.threshold), ParamType::U16, EnumId::None, 0, 1023},
     {LM_CAL(right.white), ParamType::U16, EnumId::None, 0, 1023},
     {LM_CAL(right.black), ParamType::U16, EnumId::None, 0, 1023},
-    {LM_CAL(right.threshold), ParamType::U16, EnumId::None, 0, 1023},
 };
 
 #undef LM_CFG
 #undef LM_CAL
+#undef LM_ROB
 
 static_assert(sizeof(kParams) / sizeof(kParams[0]) == kParamCount, "one row per name in contract/params.h");
 
@@ -118,7 +128,7 @@ int8_t param_find(const char* name) {
 }
 
 uint8_t param_width(ParamType type) {
-  return type == ParamType::Milli32 ? 4 : (type == ParamType::U16 || type == ParamType::Deci16 ? 2 : 1);
+  return type == ParamType::Milli32 ? 4 : (type == ParamType::U16 || type == ParamType::Deci16 || type == ParamType::S16 ? 2 : 1);
 }
 
 int32_t param_get_raw(const Settings& s, uint8_t index) { return param_raw_at(reinterpret_cast<const uint8_t*>(&s), index); }
@@ -129,7 +139,7 @@ int32_t param_raw_at(const uint8_t* image, uint8_t index) {
   const uint8_t* field = image + info.offset;
   int32_t v = 0;
   memcpy(&v, field, param_width(info.type));  // little-endian on both targets
-  if (info.type == ParamType::Deci16) v = static_cast<int16_t>(v);
+  if (info.type == ParamType::Deci16 || info.type == ParamType::S16) v = static_cast<int16_t>(v);
   return v;
 }
 

@@ -21,6 +21,7 @@ enum class ParamType : uint8_t {
   Deci16,    // int16_t with one decimal (0.1 units)
   Milli32,   // int32_t with three decimals (0.001 units)
   Enum8,     // uint8_t shown by name
+  S16,       // int16_t, integer
 };
 
 enum class EnumId : uint8_t { None = 0, LineMode, Controller, Turn };

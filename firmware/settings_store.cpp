@@ -22,21 +22,20 @@ void SettingsStore::put_other_copy(Text& t) const {
 }
 
 bool SettingsStore::begin_save(const Settings& s) {
-  if (saving_) return false;
-  saving_copy_ = record_next_copy(slot_);
+  if (saving()) return false;
+  const uint8_t copy = record_next_copy(slot_);
   encoder_.begin(&s, record_next_generation(slot_));
-  if (!board::eeprom_write(record_address(saving_copy_), encoder_.size(), &SettingsStore::next_byte, this))
-    return false;
-  saving_ = true;
+  if (!board::eeprom_write(record_address(copy), encoder_.size(), &SettingsStore::next_byte, this)) return false;
+  saving_ = static_cast<uint8_t>(copy + 1);
   return true;
 }
 
 uint8_t SettingsStore::next_byte(void* self) { return static_cast<SettingsStore*>(self)->encoder_.next(); }
 
 bool SettingsStore::finished() {
-  if (!saving_ || board::eeprom_busy()) return false;
-  saving_ = false;
-  slot_.copy = saving_copy_;
+  if (!saving() || board::eeprom_busy()) return false;
+  slot_.copy = static_cast<uint8_t>(saving_ - 1);
+  saving_ = 0;
   slot_.generation = record_next_generation(slot_);
   slot_.other = LoadResult::Ok;
   return true;

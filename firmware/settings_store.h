@@ -29,7 +29,7 @@ class SettingsStore {
   void put_other_copy(Text& t) const;
 
   bool begin_save(const Settings& s);  // false if a save (or the EEPROM) is busy
-  bool saving() const { return saving_; }
+  bool saving() const { return saving_ != 0; }
   // True once when the save started by begin_save() has been written.
   bool finished();
   uint16_t saved_crc() const { return encoder_.crc(); }
@@ -40,8 +40,7 @@ class SettingsStore {
   RecordSlot slot_{};        // the copy in use; a save writes the other one
   LoadResult last_load_{};
   RecordEncoder encoder_{};
-  uint8_t saving_copy_{};
-  bool saving_{};
+  uint8_t saving_ = 0;  // 0 idle, else the copy being written + 1 (all zero: .bss)
 };
 
 }  // namespace lm

@@ -23,7 +23,7 @@ void put_range(Text& out, const Range& r) {
 
 }  // namespace
 
-void telemetry_header(Text& out) { out.put_flash(LM_F(LM_TELEMETRY_HEADER "\n")); }
+void telemetry_header(Text& out) { out.put_flash(LM_F(LM_TELEMETRY_HEADER)).end_line(); }
 
 void telemetry_row(Text& out, uint32_t t_ms, uint16_t raw_l, uint16_t raw_r, const PilotOutputs& p,
                    const EchoSample* echoes, uint8_t echo_count, uint16_t speed_cm_s) {
@@ -38,7 +38,7 @@ void telemetry_row(Text& out, uint32_t t_ms, uint16_t raw_l, uint16_t raw_r, con
   // latest one, kept, when none ended this tick).
   if (echo_count == 0) put_range(out, p.range);
   for (uint8_t i = 0; i < echo_count; ++i) put_range(i ? out.put(';') : out, echo_to_range(echoes[i], speed_cm_s));
-  out.format(LM_F(",%s,%u,%d,%d"), reinterpret_cast<Arg>(state_flash_name(p.state, p.running)), p.line.seen ? 1 : 0,
+  out.format(LM_F(",%s,%u,%d,%d"), reinterpret_cast<Arg>(run_state_flash_name(p.shown)), p.line.seen ? 1 : 0,
              static_cast<uint16_t>(p.line.error_permille), static_cast<uint16_t>(p.u_pwm));
   // Duty per wheel (255 while braking), then the direction letters.
   const MotorCommand& c = p.command;
@@ -49,7 +49,18 @@ void telemetry_row(Text& out, uint32_t t_ms, uint16_t raw_l, uint16_t raw_r, con
     out.put(',').put_u16(c.brake ? 255 : static_cast<uint16_t>(v < 0 ? -v : v));
     dir[1 + i] = c.brake ? 'B' : (v > 0 ? 'F' : (v < 0 ? 'R' : 'C'));
   }
-  out.put(dir[0]).put(dir[1]).put(dir[2]).put('\n');
+  out.put(dir[0]).put(dir[1]).put(dir[2]).end_line();
+}
+
+void telemetry_plot_row(Text& out, const PilotOutputs& p) {
+  const MotorCommand& c = p.command;
+  // The latest distance in cm, 400 (the sonar's reach) when nothing answers.
+  const uint16_t cm = p.range.status == RangeStatus::Ok ? static_cast<uint16_t>((p.range.distance_mm + 5) / 10)
+                                                          : (p.range.status == RangeStatus::TooClose ? 0 : 400);
+  out.format(LM_F("err:%d u:%d pwm_l:%d pwm_r:%d"), static_cast<uint16_t>(p.line.error_permille),
+             static_cast<uint16_t>(p.u_pwm), static_cast<uint16_t>(c.brake ? 0 : c.left_pwm),
+             static_cast<uint16_t>(c.brake ? 0 : c.right_pwm));
+  out.format(LM_F(" dist_cm:%u state:%u"), cm, static_cast<uint8_t>(p.shown)).end_line();
 }
 
 }  // namespace lm

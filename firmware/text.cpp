@@ -136,8 +136,9 @@ Text& Text::format(const char* f, Arg a, Arg b) { return format(f, a, b, 0, 0); 
 Text& Text::format(const char* f, Arg a) { return format(f, a, 0, 0, 0); }
 
 Text& Text::end_line() {
-  if (cap_ < 2) return *this;
-  if (len_ + 1 >= cap_) len_ = static_cast<uint8_t>(cap_ - 2);
+  if (cap_ < 3) return *this;
+  if (len_ + 2 >= cap_) len_ = static_cast<uint8_t>(cap_ - 3);
+  buf_[len_++] = '\r';
   buf_[len_++] = '\n';
   buf_[len_] = '\0';
   return *this;

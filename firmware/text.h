@@ -38,7 +38,8 @@ class Text {
   Text& format(const char* flash_fmt, Arg a, Arg b, Arg c, Arg d);
   Text& format(const char* flash_fmt, Arg a, Arg b);  // short call sites: no zeros to load
   Text& format(const char* flash_fmt, Arg a);
-  // Terminates the line with '\n', overwriting the last character if full.
+  // Terminates the line with CR LF (as Arduino's Serial.println and every
+  // serial monitor expect), overwriting the last characters if full.
   Text& end_line();
   const char* c_str() const { return buf_; }
   uint8_t size() const { return len_; }

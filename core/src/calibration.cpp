@@ -12,6 +12,7 @@ const char* cal_status_name(CalStatus s) {
     case CalStatus::Noisy: return "noisy";
     case CalStatus::LowContrast: return "low-contrast";
     case CalStatus::Inverted: return "inverted";
+    case CalStatus::NoSignal: return "no-signal";
   }
   return "?";
 }
@@ -60,6 +61,10 @@ void Calibrator::reset() {
 
 void Calibrator::reset_black() { clear(black_, 2); }
 
+void Calibrator::add(uint8_t sensor, Surface surface, uint16_t sample) {
+  (surface == Surface::White ? white_ : black_)[sensor & 1].add(sample);
+}
+
 void Calibrator::add_white(uint16_t left, uint16_t right) {
   white_[0].add(left);
   white_[1].add(right);
@@ -74,6 +79,10 @@ CalCheck Calibrator::verify(const CalLimits& limits, Calibration* out) const {
   for (uint8_t s = 0; s < 2; ++s) {
     if (white_[s].count() < limits.samples) return {CalStatus::TooFewSamples, s, Surface::White};
     if (black_[s].count() < limits.samples) return {CalStatus::TooFewSamples, s, Surface::Black};
+  }
+  for (uint8_t s = 0; s < 2; ++s) {
+    if (at_rail(white_[s].mean())) return {CalStatus::NoSignal, s, Surface::White};
+    if (at_rail(black_[s].mean())) return {CalStatus::NoSignal, s, Surface::Black};
   }
   for (uint8_t s = 0; s < 2; ++s) {
     // sigma_x10 >= 10 * lsb exactly when sigma >= lsb: both floors are of
@@ -92,7 +101,6 @@ CalCheck Calibrator::verify(const CalLimits& limits, Calibration* out) const {
   for (uint8_t s = 0; s < 2; ++s) {
     cals[s]->white = white_[s].mean();
     cals[s]->black = black_[s].mean();
-    cals[s]->threshold = static_cast<uint16_t>((cals[s]->white + cals[s]->black) / 2);
   }
   return {CalStatus::Ok, 0, Surface::White};
 }

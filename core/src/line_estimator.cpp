@@ -4,21 +4,28 @@
 
 namespace lm {
 
-uint32_t blackness_scale(const SensorCal& cal) {
-  const int32_t span = static_cast<int32_t>(cal.black) - cal.white;
-  return span > 0 ? (1000UL << 16) / static_cast<uint32_t>(span) : 0;
+uint16_t blackness_scale(const SensorCal& cal) {
+  const int16_t span = static_cast<int16_t>(cal.black - cal.white);
+  return span >= 4 ? static_cast<uint16_t>(256000UL / static_cast<uint16_t>(span)) : 0;
 }
 
-uint16_t blackness_permille(uint16_t adc, const SensorCal& cal, uint32_t scale) {
-  if (scale == 0) return adc > cal.threshold ? 1000 : 0;  // unusable levels: fall back to binary
+uint16_t blackness_permille(uint16_t adc, const SensorCal& cal, uint16_t scale) {
+  if (scale == 0) return adc > threshold(cal) ? 1000 : 0;  // unusable levels: fall back to binary
   if (adc <= cal.white) return 0;
   if (adc >= cal.black) return 1000;
-  // (adc - white) < span, so the product stays below 1000 * 2^16.
-  return static_cast<uint16_t>((static_cast<uint32_t>(adc - cal.white) * scale) >> 16);
+  // (adc - white) < span, so the product stays below 1000 * 2^8.
+  return static_cast<uint16_t>((static_cast<uint32_t>(adc - cal.white) * scale) >> 8);
 }
 
-void LineEstimator::configure(LineMode mode, const Calibration& cal) {
+static uint8_t ticks_of(uint16_t ms, uint16_t tick_ms) {
+  const uint16_t t = static_cast<uint16_t>(ms / (tick_ms == 0 ? 1 : tick_ms));
+  return t > 255 ? 255 : (t == 0 ? 1 : static_cast<uint8_t>(t));
+}
+
+void LineEstimator::configure(LineMode mode, const Calibration& cal, uint16_t tick_ms) {
   mode_ = mode;
+  between_limit_ = ticks_of(kBetweenMs, tick_ms);
+  start_limit_ = ticks_of(kStartMs, tick_ms);
   cal_ = &cal;
   scale_l_ = blackness_scale(cal.left);
   scale_r_ = blackness_scale(cal.right);
@@ -27,6 +34,7 @@ void LineEstimator::configure(LineMode mode, const Calibration& cal) {
 void LineEstimator::reset() {
   forget();
   tracked_ = true;  // placed on the line: it is between the sensors
+  confirmed_ = false;
 }
 
 void LineEstimator::forget() {
@@ -45,11 +53,9 @@ LineReading LineEstimator::update(uint16_t left_adc, uint16_t right_adc) {
 }
 
 LineReading LineEstimator::update_binary(uint16_t left_adc, uint16_t right_adc) const {
-  const bool s_l = left_adc > cal_->left.threshold;
-  const bool s_r = right_adc > cal_->right.threshold;
+  const bool s_l = left_adc > threshold(cal_->left);
+  const bool s_r = right_adc > threshold(cal_->right);
   LineReading r;
-  r.left_permille = s_l ? 1000 : 0;
-  r.right_permille = s_r ? 1000 : 0;
   r.error_permille = static_cast<int16_t>((static_cast<int16_t>(s_l) - static_cast<int16_t>(s_r)) * 500);
   r.seen = s_l || s_r;
   return r;
@@ -57,15 +63,14 @@ LineReading LineEstimator::update_binary(uint16_t left_adc, uint16_t right_adc) 
 
 LineReading LineEstimator::update_weighted(uint16_t left_adc, uint16_t right_adc) {
   LineReading r;
-  r.left_permille = blackness_permille(left_adc, cal_->left, scale_l_);
-  r.right_permille = blackness_permille(right_adc, cal_->right, scale_r_);
+  const uint16_t black_l = blackness_permille(left_adc, cal_->left, scale_l_);
+  const uint16_t black_r = blackness_permille(right_adc, cal_->right, scale_r_);
 
-  if (r.left_permille >= kSeenPermille || r.right_permille >= kSeenPermille) {
-    r.error_permille = static_cast<int16_t>((static_cast<int16_t>(r.left_permille) -
-                                             static_cast<int16_t>(r.right_permille)) / 2);
+  if (black_l >= kSeenPermille || black_r >= kSeenPermille) {
+    r.error_permille = static_cast<int16_t>((static_cast<int16_t>(black_l) - static_cast<int16_t>(black_r)) / 2);
     r.seen = true;
     const int8_t side = r.error_permille > 0 ? 1 : (r.error_permille < 0 ? -1 : 0);
-    const uint16_t level = side > 0 ? r.left_permille : (side < 0 ? r.right_permille : 0);
+    const uint16_t level = side > 0 ? black_l : (side < 0 ? black_r : 0);
     if (!in_contact_ || side != last_side_) {  // the line has just come under this sensor
       // From beyond it: lost on this side and back. Lost on the other side and
       // now here means it swept across the gap: it comes from the gap.
@@ -86,6 +91,7 @@ LineReading LineEstimator::update_weighted(uint16_t left_adc, uint16_t right_adc
     last_side_ = side;
     in_contact_ = true;
     tracked_ = true;
+    confirmed_ = true;
     between_ = 0;
     return r;
   }
@@ -94,7 +100,7 @@ LineReading LineEstimator::update_weighted(uint16_t left_adc, uint16_t right_adc
   in_contact_ = false;
   const bool past_middle = peak_ >= kOverPermille;
   const bool went_out = last_side_ != 0 && (from_outside_ ? !past_middle : past_middle);
-  if (tracked_ && !went_out && between_ < kMaxBetweenSamples) {
+  if (tracked_ && !went_out && between_ < (confirmed_ ? between_limit_ : start_limit_)) {
     r.error_permille = 0;
     r.seen = true;
     ++between_;

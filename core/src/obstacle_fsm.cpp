@@ -1,6 +1,7 @@
 #include "core/obstacle_fsm.h"
 
 #include "core/fixed_point.h"
+#include "core/robot_model.h"
 
 namespace lm {
 
@@ -9,7 +10,7 @@ const char* avoid_phase_name(AvoidPhase p) {
     case AvoidPhase::Stop: return "stop";
     case AvoidPhase::Reverse: return "reverse";
     case AvoidPhase::Turn: return "turn";
-    case AvoidPhase::Forward: return "forward";
+    case AvoidPhase::Aside: return "aside";
     case AvoidPhase::Return: return "return";
     case AvoidPhase::Pass: return "pass";
     case AvoidPhase::Done: return "done";
@@ -22,10 +23,19 @@ uint16_t ms_to_ticks(uint16_t ms, uint16_t tick_ms) {
   return static_cast<uint16_t>((static_cast<uint32_t>(ms) + tick_ms / 2) / tick_ms);
 }
 
-void ObstacleFsm::configure(const Config& cfg) { cfg_ = &cfg; }
+MotorCommand spin(bool left, uint8_t pwm) {
+  const int16_t p = pwm;
+  return left ? MotorCommand{static_cast<int16_t>(-p), p, false} : MotorCommand{p, static_cast<int16_t>(-p), false};
+}
+
+void ObstacleFsm::configure(const Config& cfg, const Robot& robot) {
+  cfg_ = &cfg;
+  robot_ = &robot;
+}
 
 void ObstacleFsm::start(State s) {
   lost_ = 0;
+  tries_ = 0;
   enter(s);
 }
 
@@ -41,7 +51,10 @@ void ObstacleFsm::enter(State s) {
   ticks_ = 0;
   entered_ = true;
   if (s == State::Follow && from != State::Detect) lost_ = 0;  // DETECT -> FOLLOW keeps counting a lost line
-  if (s == State::Avoid) begin_phase(AvoidPhase::Stop);
+  if (s == State::Avoid) {
+    if (tries_ < 255) ++tries_;
+    begin_phase(0);
+  }
   if (s == State::Recover || s == State::Search) {
     const bool recover = s == State::Recover;
     spin_left_ = turn_left(recover ? cfg_->recover_turn : cfg_->search_turn);
@@ -49,16 +62,27 @@ void ObstacleFsm::enter(State s) {
   }
 }
 
-uint16_t ObstacleFsm::phase_ticks(AvoidPhase p) const {
-  return p == AvoidPhase::Done ? 0 : ms_to_ticks(cfg_->avoid_ms[static_cast<uint8_t>(p)], cfg_->tick_ms);
+uint16_t ObstacleFsm::phase_ticks(uint8_t p) const {
+  const Config& c = *cfg_;
+  const Robot& r = *robot_;
+  switch (static_cast<AvoidPhase>(p)) {
+    case AvoidPhase::Stop: return ms_to_ticks(c.avoid_stop_ms, c.tick_ms);
+    case AvoidPhase::Reverse: return move_ticks(r, c.avoid_reverse_mm, c.avoid_pwm, c.tick_ms);
+    case AvoidPhase::Turn: return turn_ticks(r, c.avoid_turn_deg, c.avoid_turn_pwm, c.tick_ms);
+    case AvoidPhase::Aside: return move_ticks(r, c.avoid_aside_mm, c.avoid_pwm, c.tick_ms);
+    case AvoidPhase::Return: return turn_ticks(r, c.avoid_return_deg, c.avoid_turn_pwm, c.tick_ms);
+    case AvoidPhase::Pass: return move_ticks(r, c.avoid_pass_mm, c.avoid_pwm, c.tick_ms);
+    case AvoidPhase::Done: break;
+  }
+  return 0;
 }
 
 // First phase at or after `from` that lasts at least one tick.
-void ObstacleFsm::begin_phase(AvoidPhase from) {
-  uint8_t p = static_cast<uint8_t>(from);
-  while (p < static_cast<uint8_t>(AvoidPhase::Done) && phase_ticks(static_cast<AvoidPhase>(p)) == 0) ++p;
+void ObstacleFsm::begin_phase(uint8_t p) {
+  uint16_t n = 0;
+  while (p < static_cast<uint8_t>(AvoidPhase::Done) && (n = phase_ticks(p)) == 0) ++p;
   phase_ = static_cast<AvoidPhase>(p);
-  phase_left_ = phase_ticks(phase_);
+  phase_left_ = n;
 }
 
 bool ObstacleFsm::count_lost(bool seen) {
@@ -73,22 +97,23 @@ bool ObstacleFsm::count_lost(bool seen) {
 FsmOutput ObstacleFsm::step(const FsmInputs& in) {
   if (in.line_seen && in.line_error_permille != 0) last_side_ = in.line_error_permille > 0 ? 1 : -1;
   entered_ = false;
-  bool gave_up = false;
-  const uint8_t streak = in.obstacle_streak;
+  GiveUp gave_up = GiveUp::None;
+  const uint8_t near = in.obstacle_count;
   const uint8_t detect = cfg_->detect_samples;
   const uint16_t confirm = static_cast<uint16_t>(detect + cfg_->confirm_samples);
 
   switch (state_) {
     case State::Follow:
     case State::Detect:
-      if (state_ == State::Follow ? streak >= detect : streak >= confirm) enter(state_ == State::Follow ? State::Detect : State::Avoid);
-      else if (state_ == State::Detect && streak == 0) enter(State::Follow);
+      if (in.obstacle_clear) tries_ = 0;
+      if (state_ == State::Follow ? near >= detect : near >= confirm) enter(state_ == State::Follow ? State::Detect : State::Avoid);
+      else if (state_ == State::Detect && near == 0) enter(State::Follow);
       else if (count_lost(in.line_seen)) enter(State::Search);
       break;
     case State::Avoid:
       if (phase_left_ == 0) {
-        if (phase_ != AvoidPhase::Done) begin_phase(static_cast<AvoidPhase>(static_cast<uint8_t>(phase_) + 1));
-        if (phase_ == AvoidPhase::Done) enter(streak > 0 ? State::Avoid : State::Recover);
+        if (phase_ != AvoidPhase::Done) begin_phase(static_cast<uint8_t>(static_cast<uint8_t>(phase_) + 1));
+        if (phase_ == AvoidPhase::Done) enter(near > 0 ? State::Avoid : State::Recover);
       }
       break;
     case State::Recover:
@@ -96,10 +121,11 @@ FsmOutput ObstacleFsm::step(const FsmInputs& in) {
       if (in.line_seen) enter(State::Follow);
       else if (ticks_ >= limit_) {
         if (state_ == State::Recover) enter(State::Search);
-        else gave_up = cfg_->search_timeout_ms != 0;
+        else if (cfg_->search_timeout_ms != 0) gave_up = GiveUp::LineLost;
       }
       break;
   }
+  if (state_ == State::Avoid && cfg_->avoid_tries != 0 && tries_ > cfg_->avoid_tries) gave_up = GiveUp::Obstacle;
 
   FsmOutput out;
   out.state = state_;
@@ -107,31 +133,28 @@ FsmOutput ObstacleFsm::step(const FsmInputs& in) {
   out.gave_up = gave_up;
   out.follow = state_ == State::Follow || state_ == State::Detect;
   out.command = kCoast;
-  if (state_ == State::Avoid) {
-    out.command = avoid_command();
-    if (phase_left_ > 0) --phase_left_;
-  } else if (state_ == State::Recover) {
-    out.command = recover_command();
-  } else if (state_ == State::Search && !gave_up) {
-    out.command = spin(spin_left_, cfg_->search_pwm);
+  if (gave_up == GiveUp::None) {
+    if (state_ == State::Avoid) {
+      out.command = avoid_command();
+      if (phase_left_ > 0) --phase_left_;
+    } else if (state_ == State::Recover) {
+      out.command = recover_command();
+    } else if (state_ == State::Search) {
+      out.command = spin(spin_left_, cfg_->search_pwm);
+    }
   }
   if (ticks_ < 0xFFFF) ++ticks_;
   return out;
 }
 
-MotorCommand ObstacleFsm::spin(bool left, uint8_t pwm) const {
-  const int16_t p = pwm;
-  return left ? MotorCommand{static_cast<int16_t>(-p), p, false} : MotorCommand{p, static_cast<int16_t>(-p), false};
-}
-
 MotorCommand ObstacleFsm::avoid_command() const {
   const int16_t fwd = cfg_->avoid_pwm;
   switch (phase_) {
-    case AvoidPhase::Reverse: return MotorCommand{static_cast<int16_t>(-fwd), static_cast<int16_t>(-fwd), false};
+    case AvoidPhase::Reverse: return straight(*robot_, static_cast<int16_t>(-fwd));
     case AvoidPhase::Turn:
     case AvoidPhase::Return: return spin(phase_ == AvoidPhase::Turn, cfg_->avoid_turn_pwm);
-    case AvoidPhase::Forward:
-    case AvoidPhase::Pass: return MotorCommand{fwd, fwd, false};
+    case AvoidPhase::Aside:
+    case AvoidPhase::Pass: return straight(*robot_, fwd);
     default: return kBrake;  // Stop
   }
 }
@@ -145,12 +168,13 @@ MotorCommand ObstacleFsm::recover_command() const {
   const int32_t t = ticks_ < n - 1 ? ticks_ : (n > 0 ? n - 1 : 0);
   // The last tick of the spiral (t = n - 1) is at the final radius.
   const int32_t radius = n > 1 ? r0 + (r1 - r0) * t / (n - 1) : r1;
-  const int32_t h = cfg_->wheel_track_mm / 2;
+  const int32_t h = robot_->wheel_track_mm / 2;
   const int32_t outer = cfg_->recover_pwm;
   const int32_t inner = radius + h > 0 ? outer * (radius - h) / (radius + h) : -outer;
   const int16_t o = static_cast<int16_t>(outer);
   const int16_t i = static_cast<int16_t>(clamp32(inner, -255, 255));
-  return spin_left_ ? MotorCommand{i, o, false} : MotorCommand{o, i, false};
+  // Trimmed as the straight phases are (a weak motor curls the spiral tighter).
+  return trimmed(*robot_, spin_left_ ? MotorCommand{i, o, false} : MotorCommand{o, i, false});
 }
 
 }  // namespace lm

@@ -34,8 +34,8 @@ int32_t apply_gain(const Gain& g, int16_t x) {
 void Pid::configure(const PidGains& gains, uint16_t dt_ms, int32_t integral_limit_milli,
                     int16_t output_limit_pwm, bool conditional_integration) {
   const uint16_t dt = dt_ms == 0 ? 1 : (dt_ms > 1000 ? 1000 : dt_ms);
-  output_limit_ = output_limit_pwm < 0 ? 0 : output_limit_pwm;
-  conditional_ = conditional_integration;
+  output_limit_ = static_cast<uint8_t>(output_limit_pwm < 0 ? 0 : (output_limit_pwm > 255 ? 255 : output_limit_pwm));
+  conditional_ = conditional_integration ? 1 : 0;
   const uint32_t kp = static_cast<uint32_t>(clamp32(gains.kp_milli, 0, Limits::kMaxKpMilli));
   const uint32_t ki = static_cast<uint32_t>(clamp32(gains.ki_milli, 0, Limits::kMaxKiMilli));
   const uint32_t kd = static_cast<uint32_t>(clamp32(gains.kd_milli, 0, Limits::kMaxKdMilli));
@@ -55,7 +55,7 @@ void Pid::configure(const PidGains& gains, uint16_t dt_ms, int32_t integral_limi
 void Pid::reset(int16_t error_permille) {
   i_term_ = 0;
   prev_error_ = error_permille;
-  saturated_high_ = saturated_low_ = false;
+  saturated_high_ = saturated_low_ = 0;
 }
 
 LM_NOCLONE int16_t Pid::step(int16_t error_permille) {
@@ -70,8 +70,8 @@ LM_NOCLONE int16_t Pid::step(int16_t error_permille) {
   prev_error_ = e;
   const int32_t u = apply_gain(kp_, e) + i_term_ + d;
   const int32_t lim = static_cast<int32_t>(output_limit_) << kFracBits;
-  saturated_high_ = u >= lim;
-  saturated_low_ = u <= -lim;
+  saturated_high_ = u >= lim ? 1 : 0;
+  saturated_low_ = u <= -lim ? 1 : 0;
   const int32_t limited = clamp_term(u, lim);
   // Round half away from zero, the same on both targets.
   const int32_t half = 1 << (kFracBits - 1);

@@ -29,4 +29,20 @@ Range echo_to_range(const EchoSample& echo, uint16_t speed_cm_s) {
   return {RangeStatus::Ok, static_cast<uint16_t>(d)};
 }
 
+void ObstacleDebounce::add(const Range& r, uint16_t threshold_mm, uint8_t forgive, uint8_t window) {
+  const bool measured = r.status == RangeStatus::Ok || r.status == RangeStatus::TooClose || r.status == RangeStatus::TooFar;
+  const bool near = r.status == RangeStatus::TooClose || (r.status == RangeStatus::Ok && r.distance_mm < threshold_mm);
+  last_clear_ = measured && !near;
+  if (window > 0) {
+    history_ = static_cast<uint8_t>((history_ << 1) | (near ? 1 : 0));
+    uint8_t n = 0;
+    for (uint8_t i = 0, h = history_; i < window && i < 8; ++i, h = static_cast<uint8_t>(h >> 1)) n = static_cast<uint8_t>(n + (h & 1));
+    count_ = n;
+    return;
+  }
+  if (!measured && ++gaps_ <= forgive) return;
+  if (measured) gaps_ = 0;
+  count_ = near ? (count_ < 255 ? static_cast<uint8_t>(count_ + 1) : count_) : 0;
+}
+
 }  // namespace lm

@@ -65,7 +65,6 @@ ISR(TIMER2_COMPA_vect) {
   ultrasonic_on_ms();
   if (--countdown_ == 0) {
     countdown_ = period_ms_;
-    ultrasonic_snapshot();
     if (tick_flag_) missed_ = missed_ + 1;
     tick_flag_ = true;
   }

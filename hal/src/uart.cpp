@@ -14,6 +14,8 @@ volatile uint8_t rx_head_, rx_tail_;
 uint8_t tx_[kUartTxSize];
 volatile uint8_t tx_head_, tx_tail_;
 volatile uint16_t rx_overruns_;
+constexpr uint8_t kNoLoss = 0xFF;
+volatile uint8_t lost_at_ = kNoLoss;  // RX index of the first byte after a loss (where the dropped one would have gone)
 
 }  // namespace
 
@@ -24,9 +26,11 @@ void uart_init() {
   UCSR0B = _BV(RXEN0) | _BV(TXEN0) | _BV(RXCIE0);
 }
 
-bool uart_read(uint8_t* c) {
+bool uart_read(uint8_t* c, bool* lost) {
   const uint8_t tail = rx_tail_;
   if (tail == rx_head_) return false;
+  *lost = tail == lost_at_;
+  if (*lost) lost_at_ = kNoLoss;
   *c = rx_[tail];
   rx_tail_ = next(tail, kUartRxSize);
   return true;
@@ -69,6 +73,7 @@ ISR(USART_RX_vect) {
   const uint8_t n = next(rx_head_, kUartRxSize);
   if (n == rx_tail_) {
     rx_overruns_ = rx_overruns_ + 1;
+    if (lost_at_ == kNoLoss) lost_at_ = rx_head_;
     return;
   }
   rx_[rx_head_] = c;

@@ -28,10 +28,8 @@ uint16_t since_ping_ms_;
 uint8_t phase_ms_;
 uint32_t rise_us_;
 
-Echo pending_[kEchoPerTick];
+Echo pending_[kEchoPerTick];  // the pings that ended since the last ultrasonic_take()
 uint8_t n_pending_;
-Echo tick_[kEchoPerTick];
-volatile uint8_t n_tick_;
 
 void push(EchoStatus status, uint16_t width_us) {
   const uint8_t n = n_pending_;
@@ -63,18 +61,11 @@ void ultrasonic_set_period(uint16_t period_ms) {
 uint8_t ultrasonic_take(Echo* out) {
   uint8_t n;
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    n = n_tick_;
-    for (uint8_t i = 0; i < n; ++i) out[i] = tick_[i];
-    n_tick_ = 0;
+    n = n_pending_;
+    for (uint8_t i = 0; i < n; ++i) out[i] = pending_[i];
+    n_pending_ = 0;
   }
   return n;
-}
-
-void ultrasonic_snapshot() {
-  const uint8_t n = n_pending_;
-  for (uint8_t i = 0; i < n; ++i) tick_[i] = pending_[i];
-  n_tick_ = n;
-  n_pending_ = 0;
 }
 
 void ultrasonic_on_ms() {

@@ -1,5 +1,6 @@
 // The firmware's parameter names (`get`, `set`, `params`, the `# name=value`
-// dump, the EEPROM record's order), defined once. The firmware's table
+// dump), defined once: the configuration (core/config.h Config), then the
+// robot (Robot), then the calibration. The firmware's table
 // (firmware/params.cpp) gives each its field, type and range in this order;
 // host tools read values and ranges from what the firmware prints.
 //
@@ -8,50 +9,58 @@
 #pragma once
 #include <stdint.h>
 
-#define LM_PARAM_LIST(X)              \
-  X(TickMs, "tick_ms")                \
-  X(PingMs, "ping_ms")                \
-  X(Samples, "samples")               \
-  X(LineMode, "line_mode")            \
-  X(Steer, "steer")                   \
-  X(Lost, "lost")                     \
-  X(Controller, "controller")         \
-  X(Kp, "kp")                         \
-  X(Ki, "ki")                         \
-  X(Kd, "kd")                         \
-  X(ILimit, "i_limit")                \
-  X(CondInt, "cond_int")              \
-  X(BasePwm, "base_pwm")              \
-  X(OnoffPwm, "onoff_pwm")            \
-  X(TurnSlow, "turn_slow")            \
-  X(ObstacleMm, "obstacle_mm")        \
-  X(Detect, "detect")                 \
-  X(Confirm, "confirm")               \
-  X(Forgive, "forgive")               \
-  X(TempC, "temp_c")                  \
-  X(StopMs, "stop_ms")                \
-  X(ReverseMs, "reverse_ms")          \
-  X(TurnMs, "turn_ms")                \
-  X(ForwardMs, "forward_ms")          \
-  X(ReturnMs, "return_ms")            \
-  X(PassMs, "pass_ms")                \
-  X(AvoidPwm, "avoid_pwm")            \
-  X(TurnPwm, "turn_pwm")              \
-  X(RecoverMs, "recover_ms")          \
-  X(Spiral0Mm, "spiral0_mm")          \
-  X(SpiralMm, "spiral_mm")            \
-  X(RecoverPwm, "recover_pwm")        \
-  X(RecoverDir, "recover_dir")        \
-  X(TrackMm, "track_mm")              \
-  X(SearchPwm, "search_pwm")          \
-  X(SearchDir, "search_dir")          \
-  X(SearchMs, "search_ms")            \
-  X(WhiteL, "white_l")                \
-  X(BlackL, "black_l")                \
-  X(ThL, "th_l")                      \
-  X(WhiteR, "white_r")                \
-  X(BlackR, "black_r")                \
-  X(ThR, "th_r")
+#define LM_PARAM_LIST(X)         \
+  X(TickMs, "tick_ms")           \
+  X(PingMs, "ping_ms")           \
+  X(Samples, "samples")          \
+  X(LineMode, "line_mode")       \
+  X(Steer, "steer")              \
+  X(Lost, "lost")                \
+  X(Controller, "controller")    \
+  X(Kp, "kp")                    \
+  X(Ki, "ki")                    \
+  X(Kd, "kd")                    \
+  X(ILimit, "i_limit")           \
+  X(CondInt, "cond_int")         \
+  X(BasePwm, "base_pwm")         \
+  X(OnoffPwm, "onoff_pwm")       \
+  X(TurnSlow, "turn_slow")       \
+  X(GainRef, "gain_ref")         \
+  X(ObstacleMm, "obstacle_mm")   \
+  X(Detect, "detect")            \
+  X(Confirm, "confirm")          \
+  X(Forgive, "forgive")          \
+  X(Window, "window")            \
+  X(Tries, "tries")              \
+  X(TempC, "temp_c")             \
+  X(StopMs, "stop_ms")           \
+  X(ReverseMm, "reverse_mm")     \
+  X(TurnDeg, "turn_deg")         \
+  X(AsideMm, "aside_mm")         \
+  X(ReturnDeg, "return_deg")     \
+  X(PassMm, "pass_mm")           \
+  X(AvoidPwm, "avoid_pwm")       \
+  X(TurnPwm, "turn_pwm")         \
+  X(RecoverMs, "recover_ms")     \
+  X(Spiral0Mm, "spiral0_mm")     \
+  X(SpiralMm, "spiral_mm")       \
+  X(RecoverPwm, "recover_pwm")   \
+  X(RecoverDir, "recover_dir")   \
+  X(SearchPwm, "search_pwm")     \
+  X(SearchDir, "search_dir")     \
+  X(SearchMs, "search_ms")       \
+  X(Watch, "watch")              \
+  X(SpinMs, "spin_ms")           \
+  X(SpinFastMs, "spin_fast_ms")  \
+  X(Trim, "trim")                \
+  X(TrackMm, "track_mm")         \
+  X(CalPwm, "cal_pwm")           \
+  X(CalFastPwm, "cal_fast_pwm")   \
+  X(Measured, "robot_measured")   \
+  X(WhiteL, "white_l")           \
+  X(BlackL, "black_l")           \
+  X(WhiteR, "white_r")           \
+  X(BlackR, "black_r")
 
 namespace lm {
 

@@ -15,9 +15,11 @@ namespace lm {
 enum class State : uint8_t { Follow = 0, Detect, Avoid, Recover, Search };
 constexpr uint8_t kStateCount = 5;
 
-// What the telemetry and status show: a State, or Idle (stopped).
-enum class RunState : uint8_t { Follow = 0, Detect, Avoid, Recover, Search, Idle };
-constexpr uint8_t kRunStateCount = 6;
+// What the telemetry and status show: a State while the supervisor runs, Idle
+// when stopped, Cal during `cal auto` (spinning, then following a straight),
+// Tune during `tune` (following with the relay).
+enum class RunState : uint8_t { Follow = 0, Detect, Avoid, Recover, Search, Idle, Cal, Tune };
+constexpr uint8_t kRunStateCount = 8;
 
 constexpr RunState run_state(State s, bool running) {
   return running ? static_cast<RunState>(s) : RunState::Idle;
@@ -27,7 +29,7 @@ constexpr bool is_following(RunState s) { return s == RunState::Follow || s == R
 
 // The names in RunState order, NUL-separated: the firmware keeps this string
 // in flash and walks it; host code uses run_state_text().
-#define LM_RUN_STATE_NAMES "FOLLOW\0DETECT\0AVOID\0RECOVER\0SEARCH\0IDLE"
+#define LM_RUN_STATE_NAMES "FOLLOW\0DETECT\0AVOID\0RECOVER\0SEARCH\0IDLE\0CAL\0TUNE"
 
 // Host-side helpers (plain strings: not for the AVR, where they would sit in SRAM).
 inline const char* run_state_text(RunState s) {

@@ -18,8 +18,10 @@ namespace lm {
 struct SensorCal {
   uint16_t white;      // mean on the white surface
   uint16_t black;      // mean on the black line
-  uint16_t threshold;  // V_th = (white + black) / 2; S = 1 when V > threshold
 };
+
+// The paper's V_th = (white + black) / 2; S = 1 when V > threshold.
+constexpr uint16_t threshold(const SensorCal& c) { return static_cast<uint16_t>((c.white + c.black) / 2); }
 
 struct Calibration {
   SensorCal left;
@@ -28,7 +30,7 @@ struct Calibration {
 
 // Uncalibrated defaults: typical TCRT5000 module levels on matte white paper and
 // black electrical tape at 2.5 mm (about 0.7 V and 3.9 V at 5 V AVcc).
-constexpr Calibration default_calibration() { return Calibration{SensorCal{150, 800, 475}, SensorCal{150, 800, 475}}; }
+constexpr Calibration default_calibration() { return Calibration{SensorCal{150, 800}, SensorCal{150, 800}}; }
 
 struct CalLimits {
   uint8_t samples = 50;             // samples per sensor and surface (paper: 50)
@@ -42,7 +44,11 @@ enum class CalStatus : uint8_t {
   Noisy,          // sigma >= max_sigma_lsb on a surface
   LowContrast,    // |black - white| < min_contrast_lsb: the surfaces cannot be told apart
   Inverted,       // black reads clearly lower than white: wrong polarity or surfaces swapped
+  NoSignal,       // a surface's mean at a rail (<= 5 or >= 1018 LSB): unplugged, dead LED, no pull-up
 };
+
+// A mean no working TCRT5000 module gives on either surface.
+constexpr bool at_rail(uint16_t mean) { return mean <= 5 || mean >= 1018; }
 
 const char* cal_status_name(CalStatus s);
 
@@ -81,13 +87,14 @@ class Calibrator {
   void reset_black();  // a fresh black measurement after a failed one
   void add_white(uint16_t left, uint16_t right);
   void add_black(uint16_t left, uint16_t right);
+  void add(uint8_t sensor, Surface surface, uint16_t sample);  // one sensor (auto_cal.h)
   uint8_t white_count() const { return white_[0].count(); }
   uint8_t black_count() const { return black_[0].count(); }
   const SurfaceAccumulator& white(uint8_t sensor) const { return white_[sensor]; }
   const SurfaceAccumulator& black(uint8_t sensor) const { return black_[sensor]; }
 
-  // Checks in order: sample count, noise, contrast, polarity; the first
-  // failure wins. On Ok, *out receives means and midpoint thresholds.
+  // Checks in order: sample count, a mean at a rail, noise, contrast,
+  // polarity; the first failure wins. On Ok, *out receives the means.
   CalCheck verify(const CalLimits& limits, Calibration* out) const;
 
  private:

@@ -39,18 +39,21 @@ struct Config {
   // --- obstacle -----------------------------------------------------------------
   uint16_t obstacle_mm;       // an echo closer than this is "near" (paper 20 cm)
   int16_t temperature_dc;     // air temperature for v(T), 0.1 degC (default 20.0 degC)
-  // --- AVOID manoeuvre: each phase's duration, in this order (AvoidPhase);
-  //     a 0 ms phase is skipped ----------------------------------------------------
-  //     stop: brake (paper 1 s); reverse at avoid_pwm (paper 0.5 s); turn: spin left
-  //     at avoid_turn_pwm (paper 1 s, ~90 deg); forward at avoid_pwm (paper "10 cm":
-  //     0.4 s at PWM 100); return: spin right back to the line's heading (paper:
-  //     none); pass: forward alongside the obstacle (paper: none)
-  uint16_t avoid_ms[6];
+  // --- AVOID manoeuvre, phases in this order (AvoidPhase); 0 skips a phase ------
+  //     stop: brake (ms); reverse (mm) at avoid_pwm; turn: spin left (deg) at
+  //     avoid_turn_pwm; aside: forward (mm); return: spin right (deg); pass:
+  //     forward alongside the box (mm). Distances and angles become ticks through
+  //     the robot's own turn timing (RobotModel, measured by `cal auto`).
+  uint16_t avoid_stop_ms;
+  uint16_t avoid_reverse_mm;
+  uint16_t avoid_turn_deg;
+  uint16_t avoid_aside_mm;
+  uint16_t avoid_return_deg;
+  uint16_t avoid_pass_mm;
   // --- RECOVER: spiral whose radius grows linearly -----------------------------
   uint16_t recover_ms;        // give up after this and SEARCH (paper 5 s)
   uint16_t recover_start_radius_mm;
   uint16_t recover_radius_mm; // final radius (paper 30 cm)
-  uint16_t wheel_track_mm;    // distance between the wheels, for the spiral's wheel ratio
   // --- SEARCH -------------------------------------------------------------------
   uint16_t search_timeout_ms; // 0 = spin forever (paper); else stop and report the line lost
 
@@ -63,12 +66,15 @@ struct Config {
   ControllerKind controller;
   uint8_t conditional_integration;  // 1: the integrator may shrink but not grow while |u| is limited
   uint8_t base_pwm;           // v_base, 0..255 (paper 150)
-  uint8_t onoff_pwm;          // on-off baseline: u = +-onoff_pwm when a sensor sees the line
+  uint8_t onoff_pwm;          // on-off baseline (and the relay of `tune`): u = +-onoff_pwm
   uint8_t turn_slowdown_pct;  // base speed drops by this % of itself at |u| = 255 (0 = paper)
+  uint8_t gain_ref_pwm;       // > 0: Kp and Ki scale with base_pwm / this (same path at any speed); 0 = paper
   // --- obstacle -----------------------------------------------------------------
-  uint8_t detect_samples;     // near samples in a row for FOLLOW -> DETECT (paper 3)
-  uint8_t confirm_samples;    // further near samples for DETECT -> AVOID (paper 2)
-  uint8_t echo_forgive;       // missing echoes in a row that do not break the run (paper 0)
+  uint8_t detect_samples;     // near pings for FOLLOW -> DETECT (paper 3)
+  uint8_t confirm_samples;    // further near pings for DETECT -> AVOID (paper 2)
+  uint8_t echo_forgive;       // run mode: missing echoes in a row that do not break the run (paper 0)
+  uint8_t near_window;        // 0: near pings must come in a row (paper); n: counted among the last n pings
+  uint8_t avoid_tries;        // AVOID entries without the line in between before giving up (0: never)
   // --- AVOID, RECOVER, SEARCH -----------------------------------------------------
   uint8_t avoid_pwm;          // reverse/forward duty
   uint8_t avoid_turn_pwm;     // spin duty, both wheels opposite
@@ -76,8 +82,25 @@ struct Config {
   TurnDir recover_turn;       // which way the spiral curls
   uint8_t search_pwm;         // SEARCH spin duty (paper 100)
   TurnDir search_turn;
+  uint8_t watch;              // 1: stop on a sensor fault (SensorWatch); 0: the paper (no watch)
+  uint8_t spare[2];           // keeps the size a multiple of 4 (no padding on the host); 0
 };
-static_assert(sizeof(Config) == 4 * 4 + 15 * 2 + 18, "Config has no padding (ordered by size)");
+static_assert(sizeof(Config) == 4 * 4 + 14 * 2 + 24, "Config has no padding (ordered by size)");
+
+// What this robot is, as `cal auto` measures it and the user sets it (a
+// ruler for the wheel track): kept apart from Config so that `defaults`
+// changes the algorithm, never the robot. robot_model.h uses it.
+struct Robot {
+  uint16_t spin_slow_ms;      // one turn in place at cal_pwm
+  uint16_t spin_fast_ms;      // one turn in place at cal_fast_pwm
+  int16_t trim_permille;      // right minus left wheel speed needed to drive straight, of the speed
+  uint16_t wheel_track_mm;    // wheel centre to centre: wheel speed from turn rate, the spiral's ratio
+  uint8_t cal_pwm;            // spin duty of `cal auto`'s slow turn (and its timing)
+  uint8_t cal_fast_pwm;       // spin duty of its fast turn
+  uint8_t measured;           // 1: the turn timing and trim come from `cal auto` (0: nominal or set by hand)
+  uint8_t spare;              // keeps Settings free of padding on the host; 0
+};
+static_assert(sizeof(Robot) == 12, "Robot has no padding");
 
 // The presets are constexpr: the firmware keeps them as flash images and
 // copies them in place instead of building a Config on the stack.
@@ -105,17 +128,23 @@ constexpr Config paper_config() {
   c.base_pwm = 150;
   c.onoff_pwm = 60;
   c.turn_slowdown_pct = 0;
+  c.gain_ref_pwm = 0;
   c.obstacle_mm = 200;
   c.detect_samples = 3;
   c.confirm_samples = 2;
   c.echo_forgive = 0;
+  c.near_window = 0;
+  c.avoid_tries = 0;
   c.temperature_dc = 200;
-  c.avoid_ms[0] = 1000;  // stop
-  c.avoid_ms[1] = 500;   // reverse
-  c.avoid_ms[2] = 1000;  // turn
-  c.avoid_ms[3] = 400;   // forward
-  c.avoid_ms[4] = 0;     // return
-  c.avoid_ms[5] = 0;     // pass
+  // The printed manoeuvre (brake 1 s, reverse 0.5 s, turn ~90 deg in 1 s,
+  // forward 10 cm) in what it achieves on the paper's robot: 0.5 s at PWM 100
+  // is 124 mm (docs/configurations.md).
+  c.avoid_stop_ms = 1000;
+  c.avoid_reverse_mm = 124;
+  c.avoid_turn_deg = 90;
+  c.avoid_aside_mm = 100;
+  c.avoid_return_deg = 0;
+  c.avoid_pass_mm = 0;
   c.avoid_pwm = 100;
   c.avoid_turn_pwm = 54;  // ~90 degrees in 1 s, spinning on the 14 cm wheel track (docs/twin.md)
   c.recover_ms = 5000;
@@ -123,33 +152,48 @@ constexpr Config paper_config() {
   c.recover_radius_mm = 300;
   c.recover_pwm = 100;
   c.recover_turn = TurnDir::Right;
-  c.wheel_track_mm = 140;
   c.search_pwm = 100;
   c.search_turn = TurnDir::LastSeen;
   c.search_timeout_ms = 0;
+  c.watch = 0;
   return c;
 }
+
+// The nominal robot until `cal auto` measures this one (docs/twin.md: 0.003
+// m/s per PWM above 17 on a 14 cm wheel track, so one turn in place at PWM
+// 70 takes 2.78 s, at 140 1.20 s).
+constexpr Robot nominal_robot() { return Robot{2781, 1195, 0, 140, 70, 140, 0, 0}; }
 
 // Every difference from paper_config() is listed, with the figure behind it,
 // in docs/configurations.md.
 constexpr Config tuned_config() {
   Config c = paper_config();
+  c.tick_ms = 20;                 // 50 Hz: 1.4 cm per tick at PWM 255
+  c.ping_period_ms = 30;          // a fresh distance every 30 ms: the brake within ~60 ms
   c.samples_per_tick = 5;         // 5-sample median within the tick: no 100 ms filter lag
   c.line_mode = LineMode::Weighted;
   c.steer_toward = 1;             // the printed sign steers away from the line
+  c.lost_samples = 25;            // 0.5 s, as the paper's 10 ticks of 50 ms
   c.kp_milli = 100000;
   c.ki_milli = 10000;
-  c.kd_milli = 10000;             // 0.55 vs 0.74 cm mean error at kd 5 (12 twin trials, PWM 150); 15 or 20 worse
+  c.kd_milli = 10000;
   c.conditional_integration = 1;
-  c.turn_slowdown_pct = 60;       // slow down in tight turns: 48/48 twin runs complete (sweep 40..100)
-  c.obstacle_mm = LM_TUNED_OBSTACLE_MM;  // 250: stop margin: 5 samples at 0.4 m/s take 10 cm
-  c.echo_forgive = 1;             // a swinging robot loses a 10 cm box from the cone for a ping
-  c.avoid_ms[3] = 900;            // forward ~22 cm aside: clears a 10 cm box with a 15 cm chassis
-  c.avoid_ms[4] = 1000;           // return: turn back parallel to the line...
-  c.avoid_ms[5] = 1800;           // pass: ...and drive past the box before curling back
+  c.turn_slowdown_pct = 60;       // slow down in tight turns
+  c.gain_ref_pwm = 150;           // the gains were tuned at PWM 150
+  c.obstacle_mm = LM_TUNED_OBSTACLE_MM;  // 250: stop margin
+  c.detect_samples = 1;           // one near ping: DETECT (keeps following)
+  c.confirm_samples = 1;          // two near pings of the last three: AVOID (brake)
+  c.near_window = 3;
+  c.avoid_tries = 2;              // an obstacle that stays: stop after two tries
+  c.avoid_stop_ms = 300;
+  c.avoid_reverse_mm = 80;
+  c.avoid_aside_mm = 220;         // clears a 10 cm box with a 15 cm chassis
+  c.avoid_return_deg = 90;        // turn back parallel to the line...
+  c.avoid_pass_mm = 450;          // ...and drive past the box before curling back
   c.recover_start_radius_mm = 700;  // a wide arc meets the line at ~45 degrees, not head-on
   c.recover_radius_mm = 1200;
   c.search_timeout_ms = 20000;    // give up and stop instead of spinning forever
+  c.watch = 1;                    // stop on a broken sensor (docs/faults.md)
   return c;
 }
 

@@ -22,10 +22,12 @@
 //   keeps the robot turning toward a line it lost without swinging past it
 //   each time it comes back.
 //   At start (reset) the robot is assumed placed on the line (between); a line
-//   not touched by either sensor for kMaxBetweenSamples counts as lost.
+//   not touched by either sensor for kBetweenMs counts as lost, and one that no
+//   sensor has touched since the start for kStartMs (a robot put down away
+//   from the line does not drive on blind).
 //
 //   lm::LineEstimator est;
-//   est.configure(lm::LineMode::Weighted, calibration);
+//   est.configure(lm::LineMode::Weighted, calibration, 20);   // tick_ms
 //   lm::LineReading r = est.update(left_adc, right_adc);
 //   if (!r.seen) ++lost;
 #pragma once
@@ -39,23 +41,23 @@ namespace lm {
 struct LineReading {
   int16_t error_permille;   // > 0 = line to the left; -500..500, +-1000 when lost (weighted)
   bool seen;                // line under a sensor, or tracked between them
-  uint16_t left_permille;   // calibrated blackness 0..1000 (binary mode: 0 or 1000)
-  uint16_t right_permille;
 };
 
 class LineEstimator {
  public:
   static constexpr uint16_t kSeenPermille = 250;  // a sensor this black sees the line
   static constexpr uint16_t kOverPermille = 750;  // a sensor this black was over the line
-  static constexpr uint8_t kMaxBetweenSamples = 40;  // 2 s at 20 Hz with the line unseen: lost
+  static constexpr uint16_t kBetweenMs = 2000;  // the line unseen between the sensors this long: lost
+  static constexpr uint16_t kStartMs = 300;     // ...or this long after the start before any sensor saw it
   static constexpr uint16_t kFallPermille = 100;     // a drop this big from the peak: past the middle
   static constexpr int16_t kLostPermille = 1000;     // error when the line is lost outside a sensor
 
   // Keeps a reference to cal, which must outlive the estimator.
-  void configure(LineMode mode, const Calibration& cal);
+  void configure(LineMode mode, const Calibration& cal, uint16_t tick_ms);
   void reset();   // at start: the robot was placed on the line (between the sensors)
   void forget();  // the line is lost: nothing is assumed until a sensor sees it
   LineReading update(uint16_t left_adc, uint16_t right_adc);
+  const Calibration& calibration() const { return *cal_; }
 
  private:
   LineReading update_binary(uint16_t left_adc, uint16_t right_adc) const;
@@ -63,8 +65,8 @@ class LineEstimator {
 
   LineMode mode_ = LineMode::Binary;
   const Calibration* cal_ = nullptr;
-  uint32_t scale_l_ = 0;    // blackness_scale of each sensor
-  uint32_t scale_r_ = 0;
+  uint16_t scale_l_ = 0;    // blackness_scale of each sensor
+  uint16_t scale_r_ = 0;
   bool tracked_ = false;       // the line is under or between the sensors
   bool in_contact_ = false;    // a sensor sees it now
   bool from_outside_ = false;  // this contact began with the line beyond the sensor (after a loss)
@@ -72,13 +74,18 @@ class LineEstimator {
   int8_t last_side_ = 0;       // +1 left, -1 right, 0 centre
   uint16_t peak_ = 0;          // highest blackness in this contact
   uint8_t between_ = 0;        // both-white samples in a row while tracked
+  uint8_t between_limit_ = 0;  // kBetweenMs in ticks
+  uint8_t start_limit_ = 0;    // kStartMs in ticks
+  bool confirmed_ = false;     // a sensor has seen the line since the start
 };
 
 // Calibrated blackness of one reading: 0 at the white mean, 1000 at the black
-// mean. `scale` = blackness_scale(cal), computed once per calibration so the
-// tick needs a multiply, not a 32-bit division (~600 cycles on the AVR).
-uint32_t blackness_scale(const SensorCal& cal);
-uint16_t blackness_permille(uint16_t adc, const SensorCal& cal, uint32_t scale);
+// mean. `scale` = blackness_scale(cal) = 1000 * 256 / (black - white), computed
+// once per calibration so the tick needs a multiply, not a 32-bit division
+// (~600 cycles on the AVR); 0 (unusable levels: binary fallback) below a
+// 4-count span.
+uint16_t blackness_scale(const SensorCal& cal);
+uint16_t blackness_permille(uint16_t adc, const SensorCal& cal, uint16_t scale);
 inline uint16_t blackness_permille(uint16_t adc, const SensorCal& cal) {
   return blackness_permille(adc, cal, blackness_scale(cal));
 }

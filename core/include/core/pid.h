@@ -51,7 +51,8 @@ class Pid {
   };
   static constexpr uint8_t kFracBits = 8;  // the sum is in 1/256 PWM
 
-  // Values outside Limits are clamped into them; dt_ms is clamped to 1..1000.
+  // Values outside Limits are clamped into them; dt_ms is clamped to 1..1000,
+  // the output limit to 0..255.
   // Safe while running: new gains cause no output bump from the integral, as
   // the stored I term is kept, re-clamped to the new Ki * limit (Ki = 0
   // therefore drops it).
@@ -78,11 +79,14 @@ class Pid {
   Gain kd_dt_{};  // 1/256 PWM per permille change (Kd / T_s)
   int32_t i_limit_ = 0;  // 1/256 PWM
   int32_t i_term_ = 0;   // 1/256 PWM
-  int16_t output_limit_ = 0;
+  uint8_t output_limit_ = 0;
   int16_t prev_error_ = 0;
-  bool conditional_ = false;
-  bool saturated_high_ = false;
-  bool saturated_low_ = false;
+  uint8_t conditional_ : 1;
+  uint8_t saturated_high_ : 1;
+  uint8_t saturated_low_ : 1;
+
+ public:
+  constexpr Pid() : conditional_(0), saturated_high_(0), saturated_low_(0) {}
 };
 
 }  // namespace lm

@@ -3,17 +3,20 @@
 //
 //   ADC burst -> 5-sample median per channel -> line estimate
 //   fresh echoes -> distance -> obstacle debounce
-//   supervisor (ObstacleFsm) -> line controller (PID or on-off) when following
-//   -> motor command
+//   what runs: the supervisor (ObstacleFsm) and the line controller (PID or
+//   on-off) after `go`; `cal auto` (AutoCal); `tune` (RelayTune)
+//   -> motor command; the sensor watch may stop any of them (SensorWatch)
 //
 //   lm::Pilot pilot;
-//   pilot.configure(lm::tuned_config(), calibration);
-//   pilot.start();                          // FOLLOW
+//   pilot.configure(lm::tuned_config(), calibration, robot);
+//   pilot.start(lm::Pilot::Mode::Follow);   // `go`
 //   lm::PilotInputs in{left, right, 5, echoes, n_echoes};
-//   lm::PilotOutputs out = pilot.tick(in);  // out.command -> motors
+//   lm::PilotOutputs out;
+//   pilot.tick(in, out);                    // out.command -> motors
 #pragma once
 #include <stdint.h>
 
+#include "core/auto_cal.h"
 #include "core/calibration.h"
 #include "core/config.h"
 #include "core/line_estimator.h"
@@ -22,6 +25,8 @@
 #include "core/obstacle_fsm.h"
 #include "core/onoff.h"
 #include "core/pid.h"
+#include "core/relay_tune.h"
+#include "core/sensor_watch.h"
 #include "core/ultrasonic.h"
 
 namespace lm {
@@ -37,45 +42,72 @@ struct PilotInputs {
   uint8_t echo_count;
 };
 
+// Why the pilot stopped by itself (this tick).
+enum class Stop : uint8_t {
+  None = 0,
+  LineLost,   // SEARCH ran out (search_ms)
+  Obstacle,   // AVOID tried avoid_tries times and the obstacle is still there
+  Fault,      // the sensor watch named a fault (PilotOutputs::fault)
+  CalDone,    // `cal auto` finished: see Pilot::auto_cal()
+  CalFailed,
+  TuneDone,   // `tune` finished: see Pilot::tune()
+  TuneFailed,
+};
+
 struct PilotOutputs {
   uint16_t left_filtered;
   uint16_t right_filtered;
-  bool range_fresh;           // an echo arrived this tick; range is the latest
-  Range range;
+  Range range;                // the latest distance
   LineReading line;
   int16_t u_pwm;              // controller output (0 when not following)
   State state;
-  bool running;
-  bool gave_up;               // SEARCH timed out; the pilot has stopped itself
+  RunState shown;             // what telemetry and status show
+  Stop stopped;
+  Fault fault;
   MotorCommand command;
 };
 
 class Pilot {
  public:
-  // Applies a configuration; safe while running (gains change bumplessly).
-  // Keeps references: cfg and cal must outlive the pilot. Call again after
-  // changing either.
-  void configure(const Config& cfg, const Calibration& cal);
-  void start();  // enter FOLLOW with fresh filters and controller
-  void stop();   // motors coast; sensors are still processed
-  bool running() const { return running_; }
+  enum class Mode : uint8_t { Idle = 0, Follow, AutoCal, Tune };
 
-  // The outputs stay valid until the next tick (kept in the pilot, not copied).
-  const PilotOutputs& tick(const PilotInputs& in);
-  const PilotOutputs& outputs() const { return out_; }
+  // Applies a configuration; safe while running (gains change bumplessly).
+  // Keeps references: cfg, cal and robot must outlive the pilot. Call again
+  // after changing any.
+  void configure(const Config& cfg, const Calibration& cal, const Robot& robot);
+  // Follow: FOLLOW with fresh filters and controller (`go`); Tune: `tune`.
+  void start(Mode m);
+  // `cal auto`: samples into `samples`, writes verified levels into `levels`
+  // and the turn timing and trim into `robot` (the objects configure() was
+  // given, so the pilot follows with what it measured).
+  void start_auto_cal(Calibrator* samples, Calibration* levels, Robot* robot);
+  void stop();  // motors coast; sensors are still processed
+  bool running() const { return mode_ != Mode::Idle; }
+  Mode mode() const { return mode_; }
+
+  // One tick; out is the caller's (not kept: the SRAM is short).
+  void tick(const PilotInputs& in, PilotOutputs& out);
+  RunState shown() const;       // what telemetry and status show now
+  Range last_range() const { return last_range_; }
 
   const Config& config() const { return *cfg_; }
-  const Calibration& calibration() const { return *cal_; }
+  const Calibration& calibration() const { return estimator_.calibration(); }
+  const Robot& robot() const { return fsm_.robot(); }
   const ObstacleFsm& fsm() const { return fsm_; }
-  uint8_t obstacle_streak() const { return debounce_.streak(); }
+  const AutoCal& auto_cal() const { return proc_.cal; }
+  const RelayTune& tune() const { return proc_.tune; }
+  uint8_t obstacle_count() const { return debounce_.count(); }
   uint16_t speed_cm_s() const { return speed_cm_s_; }  // speed of sound at temp_c
 
  private:
   int16_t control(int16_t error_permille, bool reset, bool reacquired);
+  void follow(PilotOutputs& out, uint8_t base_pwm, bool reset, bool reacquired);
+  void run_auto_cal(const PilotInputs& in, PilotOutputs& out);
+  void run_tune(PilotOutputs& out);
+  void finish(PilotOutputs& out, Stop why);
 
   // Zero until configure(): a Pilot in .bss needs no start-up code.
   const Config* cfg_ = nullptr;
-  const Calibration* cal_ = nullptr;
   uint16_t speed_cm_s_ = 0;
   MedianFilter<kMedianWindow> left_;
   MedianFilter<kMedianWindow> right_;
@@ -84,11 +116,16 @@ class Pilot {
   ObstacleFsm fsm_;
   Pid pid_;
   OnOff onoff_;
-  bool running_ = false;
+  SensorWatch watch_;
+  // The procedures never run together: one store for either.
+  union Procedure {
+    AutoCal cal;
+    RelayTune tune;
+  } proc_{};
+  Mode mode_ = Mode::Idle;
   Range last_range_{};  // NoEcho until the first ping
   bool was_following_ = false;  // the last tick drove with the line controller
   bool line_was_seen_ = false;  // the last tick's estimate saw the line
-  PilotOutputs out_{};
 };
 
 }  // namespace lm

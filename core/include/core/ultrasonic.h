@@ -52,26 +52,32 @@ uint16_t speed_of_sound_cm_s(int16_t temperature_dc);
 // One echo to a distance, or to the reason there is none.
 Range echo_to_range(const EchoSample& echo, uint16_t speed_cm_s);
 
-// Counts consecutive samples closer than a threshold. A far sample breaks the
-// run; so does a sample with no distance (no echo, fault), unless `forgive`
-// such gaps in a row are tolerated (they then neither count nor break): a
-// robot swinging on the line can lose a narrow obstacle from the 15 degree
-// cone for one ping. forgive = 0 is the paper's rule.
+// Counts the "near" pings (closer than a threshold) the state machine acts on,
+// in one of two ways:
+//   window 0 (the paper's): near pings in a row. A far ping breaks the run; so
+//     does a ping with no distance (no echo, fault), unless `forgive` such gaps
+//     in a row are tolerated (they then neither count nor break): a robot
+//     swinging on the line can lose a narrow obstacle from the 15 degree cone.
+//   window n (1..8): near pings among the last n, whatever the others were, so
+//     a box at an angle that answers every other ping is still seen.
+// last_clear(): the latest ping measured a distance that was not near.
 class ObstacleDebounce {
  public:
-  void add(const Range& r, uint16_t threshold_mm, uint8_t forgive = 0) {
-    const bool measured = r.status == RangeStatus::Ok || r.status == RangeStatus::TooClose || r.status == RangeStatus::TooFar;
-    if (!measured && ++gaps_ <= forgive) return;
-    if (measured) gaps_ = 0;
-    const bool near = r.status == RangeStatus::TooClose || (r.status == RangeStatus::Ok && r.distance_mm < threshold_mm);
-    streak_ = near ? (streak_ < 255 ? static_cast<uint8_t>(streak_ + 1) : streak_) : 0;
+  void add(const Range& r, uint16_t threshold_mm, uint8_t forgive = 0, uint8_t window = 0);
+  uint8_t count() const { return count_; }
+  bool last_clear() const { return last_clear_; }
+  void reset() {
+    count_ = 0;
+    gaps_ = 0;
+    history_ = 0;
+    last_clear_ = false;
   }
-  uint8_t streak() const { return streak_; }
-  void reset() { streak_ = 0; gaps_ = 0; }
 
  private:
-  uint8_t streak_ = 0;
+  uint8_t count_ = 0;
   uint8_t gaps_ = 0;
+  uint8_t history_ = 0;  // window mode: bit 0 the latest ping, 1 = near
+  bool last_clear_ = false;
 };
 
 }  // namespace lm

@@ -3,9 +3,8 @@
 //
 // CTC mode, prescaler 128, OCR2A = 124: 16 MHz / 128 / 125 = 1000 Hz exactly.
 // Every millisecond the ISR advances millis(), runs the ultrasonic ping
-// scheduler, and every period_ms raises the control tick (after handing the
-// ultrasonic samples completed so far to the tick, so each tick sees exactly
-// the pings that ended before it).
+// scheduler, and every period_ms raises the control tick (which takes the
+// pings that ended since the previous one).
 //
 //   hal::tick_init(50);
 //   for (;;) {

@@ -5,12 +5,14 @@
 // 115200 (the same setting Optiboot and the Arduino core use). Writing never
 // blocks: uart_write() takes a whole string or nothing, so a caller can drop a
 // telemetry line rather than stall the control loop. Received bytes beyond the
-// RX ring are dropped and counted.
+// RX ring are dropped and counted, and the next byte read says so (lost), so
+// the line they belonged to can be refused rather than spliced.
 //
 //   hal::uart_init();
 //   if (hal::uart_tx_room() >= n) hal::uart_write(line, n);
 //   uint8_t c;
-//   while (hal::uart_read(&c)) handle(c);
+//   bool lost;
+//   while (hal::uart_read(&c, &lost)) handle(c, lost);
 #pragma once
 #include <stdint.h>
 
@@ -20,11 +22,11 @@ namespace hal {
 // there until its reply can start, so RX holds what arrives meanwhile
 // (11.5 bytes per ms). TX: a telemetry row is written whole or dropped (rows
 // are ~60 characters); replies are written in pieces as it drains.
-constexpr uint8_t kUartRxSize = 32;
-constexpr uint8_t kUartTxSize = 80;
+constexpr uint8_t kUartRxSize = 16;
+constexpr uint8_t kUartTxSize = 64;
 
 void uart_init();
-bool uart_read(uint8_t* c);
+bool uart_read(uint8_t* c, bool* lost);  // lost: bytes were dropped just before this one
 uint8_t uart_tx_room();
 bool uart_write(const char* s, uint8_t n);  // all n bytes, or none (false)
 bool uart_tx_idle();                        // ring empty and last byte shifted out

@@ -14,7 +14,7 @@
 //
 //   hal::ultrasonic_init(50);
 //   Echo e[hal::kEchoPerTick];
-//   uint8_t n = hal::ultrasonic_take(e);   // pings that ended before this tick
+//   uint8_t n = hal::ultrasonic_take(e);   // pings that ended since the last tick
 #pragma once
 #include <stdint.h>
 
@@ -27,16 +27,15 @@ struct Echo {
   uint16_t width_us;
 };
 
-// Pings reported per tick; with a ping period under a third of the tick period
-// the pings beyond the third are dropped (ping_ms >= 20, tick_ms 50 by default).
-constexpr uint8_t kEchoPerTick = 3;
+// Pings reported per tick; with a ping period under half the tick period the
+// pings beyond the second are dropped (ping_ms >= 20: two fit a 50 ms tick).
+constexpr uint8_t kEchoPerTick = 2;
 
 void ultrasonic_init(uint16_t period_ms);
 void ultrasonic_set_period(uint16_t period_ms);
-uint8_t ultrasonic_take(Echo* out);   // copies up to kEchoPerTick samples of the last tick
+uint8_t ultrasonic_take(Echo* out);   // the pings that ended since the last call (up to kEchoPerTick)
 
-// Called by hal/tick from its ISR.
+// Called by hal/tick from its ISR, every millisecond.
 void ultrasonic_on_ms();
-void ultrasonic_snapshot();
 
 }  // namespace hal

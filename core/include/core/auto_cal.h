@@ -1,0 +1,103 @@
+// `cal auto`: the robot calibrates itself on the line, as Pololu's 3pi and
+// Zumo examples do, and times its own turning while it does (robot_model.h).
+// Put it on a straight stretch of line, centred:
+//
+//   1 SLOW   spin left at cal_pwm. Each sensor sweeps floor and line; the
+//            extremes seen set each sensor's span, and from then on samples
+//            within span/8 of the low extreme go to the white accumulator,
+//            within span/8 of the high one to the black (core/calibration.h).
+//            A reading rising through mid-span (after the crossing that set
+//            the span) is a line crossing; on a straight line each sensor
+//            crosses it twice per turn, so the time between two of its
+//            crossings is half a turn. Once both sensors have crossed twice
+//            and the accumulators are full, the turn time is known, and the
+//            spin ends at the next crossing in front of the robot (within a
+//            quarter turn of the start heading): a sensor on the line's edge,
+//            the robot about aligned with the line.
+//   2 FAST   the same spinning right at cal_fast_pwm: a second duty for the
+//            turn-rate line.
+//   3 CHECK  the levels are verified like `cal black`'s (noise, contrast,
+//            polarity) and applied.
+//   4 STRAIGHT  follow the line at avoid_pwm for kStraightMs (1.5 s); the
+//            controller output's running mean at the end is the trim that
+//            drives it straight (robot_model.h).
+//
+// Each turn ends once both sensors have crossed the line twice and the
+// accumulators have their samples; a turn that sees no line in
+// kTurnTimeoutMs fails, as does a straight that loses the line.
+//
+//   lm::AutoCal a;
+//   a.start(cfg, &settings.robot, &calibrator, &settings.cal);
+//   // every tick, with the filtered readings:
+//   lm::AutoCal::Drive d = a.tick(left, right, samples, n, u_pwm, line_seen);
+//   // d.follow: run the line controller at d.pwm; else drive d.command
+//   (verified levels and the turn timing are written at the start of
+//   STRAIGHT, which follows with them; the trim when it is Done)
+#pragma once
+#include <stdint.h>
+
+#include "core/calibration.h"
+#include "core/config.h"
+#include "core/motor_command.h"
+
+namespace lm {
+
+class AutoCal {
+ public:
+  enum class Step : uint8_t { Idle = 0, Slow, Fast, Straight, Done, NoLine, Refused, LostLine };
+  static constexpr uint16_t kTurnTimeoutMs = 12000;
+  static constexpr uint16_t kStraightMs = 1500;
+
+  // The limits its levels must pass: fewer samples than `cal white`/`cal
+  // black` (a line crossing gives a few ticks of black), the same noise rule.
+  static CalLimits limits() { return CalLimits{16, 8, 100}; }
+
+  struct Drive {
+    bool follow;           // run the line controller at pwm (STRAIGHT)
+    uint8_t pwm;
+    MotorCommand command;  // otherwise: this
+  };
+
+  // samples: where the levels are measured (the firmware shares the
+  // calibrator of `cal white`/`cal black`); levels: written when verified;
+  // robot: its duties and straight time read, its turn timing and trim written
+  // when done.
+  void start(const Config& cfg, Robot* robot, Calibrator* samples, Calibration* levels);
+  void stop() { step_ = Step::Idle; }
+  // One tick: the median-filtered readings (edges, extremes), this tick's raw
+  // samples (the accumulators), and while following the controller output
+  // and whether the line is seen.
+  Drive tick(uint16_t left, uint16_t right, const uint16_t* raw_l, const uint16_t* raw_r, uint8_t n, int16_t u_pwm,
+             bool line_seen);
+
+  Step step() const { return step_; }
+  bool running() const { return step_ >= Step::Slow && step_ <= Step::Straight; }
+  const Calibrator& calibrator() const { return *cal_; }
+  const CalCheck& check() const { return check_; }  // Refused: why
+
+ private:
+  struct Sensor {
+    uint16_t lo, hi;   // extremes seen
+    uint8_t above : 1; // the last reading was above mid-span
+    uint8_t armed : 1; // the span was known before this crossing began
+    uint8_t edges : 6; // crossings this turn (counts to 2)
+    uint16_t first, second;  // ticks of the first two
+  };
+  void begin_turn(Step s);
+  bool track(Sensor& s, uint16_t v, const uint16_t* raw, uint8_t n, uint8_t index);  // true on a crossing
+  bool measured() const;
+  uint16_t half_turns_ms() const;  // the turn's time from both sensors' crossings
+
+  const Config* cfg_ = nullptr;
+  Robot* robot_ = nullptr;
+  Calibrator* cal_ = nullptr;
+  Calibration* levels_ = nullptr;
+  CalCheck check_{};
+  Sensor s_[2] = {};
+  Step step_ = Step::Idle;
+  uint16_t ticks_ = 0;       // ticks in this step
+  uint16_t turn_ticks_ = 0;  // once measured: one turn at this step's duty
+  int16_t u_mean_x32_ = 0;   // STRAIGHT: running mean of the controller output, x32 (time constant 32 ticks)
+};
+
+}  // namespace lm

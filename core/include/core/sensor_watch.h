@@ -1,0 +1,71 @@
+// Watches the sensors and the steering while the robot runs, and names what
+// has gone wrong so the pilot can stop instead of circling or driving off on
+// a reading that cannot be trusted (docs/faults.md). What a real TCRT5000 and
+// HC-SR04 never do, and a broken one does:
+//
+//   IR at the rail       a tick's readings all >= 1018 or <= 5 for 250 ms: a dead
+//                        LED or an open pull-up reads the 5 V rail, a pulled-out
+//                        signal wire floats to either rail (a black line reads ~800)
+//   IR not changing      one sensor's raw readings stay within 1 LSB for 1 s while
+//                        the robot turns (|left - right| duty >= 100): a real
+//                        sensor is never that quiet, and turning moves it over the floor
+//   IR noisy             the 5 samples of one tick 300 LSB or more apart, 3 ticks in 5:
+//                        the line cannot cross a sensor in the 1 ms they take
+//   steering saturated   |u| at the limit for 2 s while following: one motor stalled,
+//                        or a sensor stuck on a grey reading pulls the robot round
+//   sonar silent         10 pings in a row without an echo pulse, or ECHO stuck high
+//                        (300 ms at the tuned ping period)
+//
+// Only while running; reset() at `go`.
+//
+//   lm::SensorWatch w;
+//   w.configure(20);                         // tick_ms
+//   lm::Fault f = w.tick(left, right, 5, u_pwm, following, turning, pings, faulted_pings);
+//   if (f != lm::Fault::None) stop_and_report(f);
+#pragma once
+#include <stdint.h>
+
+namespace lm {
+
+enum class Fault : uint8_t {
+  None = 0,
+  LeftRail, RightRail,
+  LeftStuck, RightStuck,
+  LeftNoisy, RightNoisy,
+  Steering,
+  Sonar,
+};
+
+class SensorWatch {
+ public:
+  static constexpr uint16_t kRailHigh = 1018;
+  static constexpr uint16_t kRailLow = 5;
+  static constexpr uint16_t kNoisySpread = 300;
+  static constexpr int16_t kTurningPwm = 100;
+
+  void configure(uint16_t tick_ms);
+  void reset();
+  static constexpr uint8_t kSilentPings = 10;
+
+  // One tick: this tick's raw samples, the controller output, whether the
+  // line controller drives (following) and the wheels differ by kTurningPwm
+  // (turning), and this tick's pings and how many of them were faults.
+  Fault tick(const uint16_t* left, const uint16_t* right, uint8_t n, int16_t u_pwm, bool following, bool turning,
+             uint8_t pings, uint8_t faulted_pings);
+
+ private:
+  struct Side {
+    uint16_t lo, hi;   // raw range over the current stuck window
+    uint8_t rail;      // ticks in a row at a rail
+    uint8_t noisy;     // bit history of noisy ticks (last 5)
+  };
+  Fault side(Side& s, const uint16_t* v, uint8_t n, bool turning, uint8_t index);
+
+  Side s_[2] = {};
+  uint8_t window_ = 0;      // turning ticks in the current stuck window
+  uint8_t steering_ = 0;    // ticks in a row at the steering limit
+  uint8_t sonar_ = 0;       // faulted pings in a row
+  uint8_t quarter_ = 0;     // ticks in 250 ms (rail 1, stuck 4, steering 8 of them)
+};
+
+}  // namespace lm

@@ -1,0 +1,119 @@
+#include "core/auto_cal.h"
+
+#include "core/obstacle_fsm.h"
+#include "core/robot_model.h"
+
+namespace lm {
+
+void AutoCal::start(const Config& cfg, Robot* robot, Calibrator* samples, Calibration* levels) {
+  cfg_ = &cfg;
+  robot_ = robot;
+  cal_ = samples;
+  levels_ = levels;
+  cal_->reset();
+  s_[0] = s_[1] = Sensor{0xFFFF, 0, 0, 0, 0, 0, 0};
+  begin_turn(Step::Slow);
+}
+
+void AutoCal::begin_turn(Step s) {
+  step_ = s;
+  ticks_ = 0;
+  turn_ticks_ = 0;
+  for (Sensor& x : s_) x.edges = 0;
+}
+
+bool AutoCal::track(Sensor& s, uint16_t v, const uint16_t* raw, uint8_t n, uint8_t index) {
+  if (v < s.lo) s.lo = v;
+  if (v > s.hi) s.hi = v;
+  if (s.hi < s.lo + limits().min_contrast_lsb) return false;  // floor and line not both seen yet
+  const uint16_t span = static_cast<uint16_t>(s.hi - s.lo);
+  const uint16_t mid = static_cast<uint16_t>(s.lo + span / 2), band = static_cast<uint16_t>(span / 8);
+  for (uint8_t i = 0; i < n; ++i) {
+    if (raw[i] <= s.lo + band) cal_->add(index, Surface::White, raw[i]);
+    else if (raw[i] + band >= s.hi) cal_->add(index, Surface::Black, raw[i]);
+  }
+  if (s.above && v + band < mid) {
+    s.above = 0;
+    s.armed = 1;
+  } else if (!s.above && v > mid + band) {
+    s.above = 1;
+    if (!s.armed) return false;  // the crossing that showed the line: its rise is not timed
+    if (s.edges == 0) s.first = ticks_;
+    else if (s.edges == 1) s.second = ticks_;
+    if (s.edges < 2) ++s.edges;
+    return true;
+  }
+  return false;
+}
+
+bool AutoCal::measured() const {
+  const uint8_t need = limits().samples;
+  for (uint8_t i = 0; i < 2; ++i)
+    if (s_[i].edges < 2 || cal_->white(i).count() < need || cal_->black(i).count() < need) return false;
+  return true;
+}
+
+// Two crossings of one sensor are half a turn apart: the turn is twice the
+// mean of both sensors' intervals.
+uint16_t AutoCal::half_turns_ms() const {
+  const uint32_t ticks = static_cast<uint32_t>(s_[0].second - s_[0].first) + (s_[1].second - s_[1].first);
+  return static_cast<uint16_t>(ticks * cfg_->tick_ms);  // (a + b) / 2 * 2
+}
+
+AutoCal::Drive AutoCal::tick(uint16_t left, uint16_t right, const uint16_t* raw_l, const uint16_t* raw_r, uint8_t n,
+                             int16_t u_pwm, bool line_seen) {
+  Drive d{false, 0, kCoast};
+  if (!running()) return d;
+  if (ticks_ < 0xFFFF) ++ticks_;
+  if (step_ == Step::Straight) {
+    if (!line_seen) {
+      step_ = Step::LostLine;
+      return d;
+    }
+    u_mean_x32_ = static_cast<int16_t>(u_mean_x32_ + u_pwm - (u_mean_x32_ >> 5));
+    if (ticks_ >= ms_to_ticks(kStraightMs, cfg_->tick_ms)) {
+      robot_->trim_permille = trim_from_output(*cfg_, cfg_->avoid_pwm, static_cast<int16_t>(u_mean_x32_ >> 5));
+      robot_->measured = 1;
+      step_ = Step::Done;
+      return d;
+    }
+    d.follow = true;
+    d.pwm = cfg_->avoid_pwm;
+    return d;
+  }
+  const bool crossed = track(s_[0], left, raw_l, n, 0) | track(s_[1], right, raw_r, n, 1);
+  const bool slow = step_ == Step::Slow;
+  if (turn_ticks_ == 0 && measured()) {
+    const uint16_t ms = half_turns_ms();
+    turn_ticks_ = static_cast<uint16_t>(ms / cfg_->tick_ms);
+    // Written now (the old values are no longer needed): kept even if the straight then fails.
+    if (slow) robot_->spin_slow_ms = ms;
+    else robot_->spin_fast_ms = ms;
+  }
+  // A crossing within a quarter turn of the start heading ends the turn.
+  const uint16_t phase = turn_ticks_ ? static_cast<uint16_t>(ticks_ % turn_ticks_) : 0;
+  if (crossed && turn_ticks_ && (phase < turn_ticks_ / 4 || phase > turn_ticks_ - turn_ticks_ / 4)) {
+    if (slow) {
+      begin_turn(Step::Fast);
+    } else {
+      check_ = cal_->verify(limits(), levels_);
+      if (check_.status != CalStatus::Ok) {
+        step_ = Step::Refused;
+        return d;
+      }
+      step_ = Step::Straight;  // the levels are written (verify)
+      ticks_ = 0;
+      u_mean_x32_ = 0;
+      d.follow = true;
+      d.pwm = cfg_->avoid_pwm;
+      return d;
+    }
+  } else if (ticks_ >= ms_to_ticks(kTurnTimeoutMs, cfg_->tick_ms)) {
+    step_ = Step::NoLine;
+    return d;
+  }
+  d.command = spin(step_ == Step::Slow, step_ == Step::Slow ? robot_->cal_pwm : robot_->cal_fast_pwm);
+  return d;
+}
+
+}  // namespace lm
