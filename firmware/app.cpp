@@ -120,11 +120,8 @@ void App::finished(const PilotOutputs& out) {
     cal_source_ = CalSource::Measured;  // the levels were verified and applied
     apply_settings();
   }
-  if (out.stopped == Stop::CalDone || out.stopped == Stop::CalFailed) {
-    cal_.show_result(out.stopped == Stop::CalDone, settings_.config.tick_ms);
-    if (out.stopped == Stop::CalDone && save_after_cal_) begin_save();
-    save_after_cal_ = false;
-  }
+  if (out.stopped == Stop::CalDone || out.stopped == Stop::CalFailed)
+    cal_.show_result(out.stopped == Stop::CalDone, settings_.config.tick_ms);  // the button's save: say_stopped
   if (out.stopped == Stop::TuneDone) {
     // The gains were measured at base_pwm; kept as at gain_ref_pwm (pilot.h).
     const PidGains g = pilot_.tune().gains();

@@ -315,10 +315,16 @@ void Commands::say_stopped(App& app) {
       t.put_flash(LM_F("OK cal auto"));
       put_calibration(t, app.settings_.cal);
       t.format(LM_F(" turn=%u/%ums trim=%d"), r.spin_slow_ms, r.spin_fast_ms, static_cast<uint16_t>(r.trim_permille), 0);
-      t.put_flash(app.save_after_cal_ ? LM_F(" (saving)") : LM_F(" (save to keep)"));
-      return send(t);
+      // The button's calibration is saved once it is verified: after this line.
+      const bool save = app.save_after_cal_;
+      app.save_after_cal_ = 0;
+      t.put_flash(save ? LM_F(" (saving)") : LM_F(" (save to keep)"));
+      send(t);
+      if (save) app.begin_save();
+      return;
     }
     case Stop::CalFailed: {
+      app.save_after_cal_ = 0;
       const AutoCal& a = app.pilot_.auto_cal();
       if (a.step() == AutoCal::Step::LostLine)
         return say(LM_F("ERR cal auto: lost the line on the straight; levels and turn timing set, trim unchanged"));

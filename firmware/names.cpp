@@ -11,7 +11,7 @@ LM_FLASH_STRING(kRunStates, LM_RUN_STATE_NAMES);
 LM_FLASH_STRING(kCalStatus, "ok\0too-few-samples\0noisy\0low-contrast\0inverted\0no-signal");
 LM_FLASH_STRING(kLoadResults, "ok\0empty\0bad-magic\0bad-version\0bad-length\0bad-crc\0bad-value");
 LM_FLASH_STRING(kFaults,
-                "-\0left IR at the rail\0right IR at the rail\0left IR not changing\0right IR not changing\0"
+                "-\0left IR at the rail\0right IR at the rail\0left IR stuck\0right IR stuck\0"
                 "left IR noisy\0right IR noisy\0steering saturated (a stalled motor or a stuck sensor)\0"
                 "sonar not answering");
 

@@ -28,7 +28,9 @@ bool AutoCal::track(Sensor& s, uint16_t v, const uint16_t* raw, uint8_t n, uint8
   if (s.hi < s.lo + limits().min_contrast_lsb) return false;  // floor and line not both seen yet
   const uint16_t span = static_cast<uint16_t>(s.hi - s.lo);
   const uint16_t mid = static_cast<uint16_t>(s.lo + span / 2), band = static_cast<uint16_t>(span / 8);
-  for (uint8_t i = 0; i < n; ++i) {
+  // Sampled once the span is known (a whole crossing seen): the first one's
+  // rising edge would pass for the top of the line.
+  for (uint8_t i = 0; s.armed && i < n; ++i) {
     if (raw[i] <= s.lo + band) cal_->add(index, Surface::White, raw[i]);
     else if (raw[i] + band >= s.hi) cal_->add(index, Surface::Black, raw[i]);
   }

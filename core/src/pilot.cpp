@@ -148,8 +148,9 @@ void Pilot::tick(const PilotInputs& in, PilotOutputs& out) {
   if (mode_ != Mode::Idle && cfg_->watch) {
     const int16_t dl = out.command.left_pwm, dr = out.command.right_pwm;
     const int16_t diff = dl > dr ? static_cast<int16_t>(dl - dr) : static_cast<int16_t>(dr - dl);
-    out.fault = watch_.tick(in.left_adc, in.right_adc, n, out.u_pwm, mode_ == Mode::Follow && was_following_,
-                            diff >= SensorWatch::kTurningPwm, in.echo_count, faulted);
+    out.fault = watch_.tick(in.left_adc, in.right_adc, n, estimator_.calibration(), out.u_pwm, mode_ == Mode::Follow && was_following_,
+                            // not while `cal auto` spins: its levels are not known yet
+                            diff >= SensorWatch::kTurningPwm && mode_ != Mode::AutoCal, in.echo_count, faulted);
     if (out.fault != Fault::None) finish(out, Stop::Fault);
   }
   out.shown = shown();

@@ -34,16 +34,26 @@ Fault SensorWatch::side(Side& s, const uint16_t* v, uint8_t n, bool turning, uin
                                              ((s.noisy >> 3) & 1) + ((s.noisy >> 4) & 1));
   if (s.rail >= quarter_) return static_cast<Fault>(static_cast<uint8_t>(Fault::LeftRail) + index);
   if (noisy >= 3) return static_cast<Fault>(static_cast<uint8_t>(Fault::LeftNoisy) + index);
-  if (window_ >= static_cast<uint8_t>(quarter_ * 4) && s.hi <= s.lo + 1) return static_cast<Fault>(static_cast<uint8_t>(Fault::LeftStuck) + index);
   return Fault::None;
 }
 
-Fault SensorWatch::tick(const uint16_t* left, const uint16_t* right, uint8_t n, int16_t u_pwm, bool following,
-                        bool turning, uint8_t pings, uint8_t faulted_pings) {
+// At the end of a second of turning: a sensor black all along, or one that
+// stayed put while its partner swung.
+Fault SensorWatch::stuck(const Calibration& cal) const {
+  if (s_[0].hi < s_[0].lo || s_[1].hi < s_[1].lo) return Fault::None;  // no turning sample
+  const uint16_t range_l = static_cast<uint16_t>(s_[0].hi - s_[0].lo), range_r = static_cast<uint16_t>(s_[1].hi - s_[1].lo);
+  if (s_[0].lo >= threshold(cal.left) || (range_l <= 1 && range_r >= kSwing)) return Fault::LeftStuck;
+  if (s_[1].lo >= threshold(cal.right) || (range_r <= 1 && range_l >= kSwing)) return Fault::RightStuck;
+  return Fault::None;
+}
+
+Fault SensorWatch::tick(const uint16_t* left, const uint16_t* right, uint8_t n, const Calibration& cal, int16_t u_pwm,
+                        bool following, bool turning, uint8_t pings, uint8_t faulted_pings) {
   if (turning) ++window_;
   Fault f = side(s_[0], left, n, turning, 0);
   if (f == Fault::None) f = side(s_[1], right, n, turning, 1);
-  if (window_ >= static_cast<uint8_t>(quarter_ * 4)) {  // a new window: the turning ticks of the next second
+  if (window_ >= static_cast<uint8_t>(quarter_ * 4)) {  // the window is full: judge it, start the next
+    if (f == Fault::None) f = stuck(cal);
     window_ = 0;
     s_[0].lo = s_[1].lo = 0xFFFF;
     s_[0].hi = s_[1].hi = 0;

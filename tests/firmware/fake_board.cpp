@@ -26,7 +26,10 @@ void FakeBoard::cut_eeprom(uint16_t bytes) {
 std::vector<std::string> FakeBoard::lines() const {
   std::vector<std::string> out;
   std::istringstream in(tx);
-  for (std::string l; std::getline(in, l);) out.push_back(l);
+  for (std::string l; std::getline(in, l);) {
+    if (!l.empty() && l.back() == '\r') l.pop_back();  // the firmware ends lines with CR LF
+    out.push_back(l);
+  }
   return out;
 }
 
@@ -77,5 +80,7 @@ void motors_write(const lm::MotorCommand& c) {
 }
 
 void append_status(lm::Text& t) { t.put(" board=fake"); }
+
+uint16_t adc_latest(uint8_t channel) { return fake.adc[channel & 1]; }
 
 }  // namespace board

@@ -22,6 +22,7 @@ struct FakeBoard {
   lm::MotorCommand motors{};           // the last motors_write
   int motor_writes = 0;
   size_t tx_at_motors = 0;             // tx.size() when it came
+  uint16_t adc[2] = {0, 0};            // what adc_latest() reports (the fixture sets it each tick)
 
   void finish_eeprom();                // completes a pending background write
   void cut_eeprom(uint16_t bytes);     // writes that many bytes of it, then power is lost

@@ -33,7 +33,7 @@ TEST(Params, NamesAreUniqueAndFindable) {
 
 // Every default lies inside its documented range, so a fresh record always loads.
 TEST(Params, DefaultsAreInRange) {
-  for (const lm::Settings& s : {lm::default_settings(), lm::Settings{lm::paper_config(), lm::default_calibration()}}) {
+  for (const lm::Settings& s : {lm::default_settings(), lm::Settings{lm::paper_config(), lm::default_calibration(), lm::nominal_robot()}}) {
     for (uint8_t i = 0; i < lm::param_count(); ++i) {
       lm::ParamInfo info;
       lm::param_info(i, &info);
@@ -43,7 +43,7 @@ TEST(Params, DefaultsAreInRange) {
 }
 
 TEST(Params, FormatsWithUnitsScale) {
-  const lm::Settings s{lm::paper_config(), lm::default_calibration()};
+  const lm::Settings s{lm::paper_config(), lm::default_calibration(), lm::nominal_robot()};
   EXPECT_EQ(format(s, "kp"), "kp=4.800");
   EXPECT_EQ(format(s, "ki"), "ki=22.000");
   EXPECT_EQ(format(s, "kd"), "kd=0.180");
@@ -53,7 +53,8 @@ TEST(Params, FormatsWithUnitsScale) {
   EXPECT_EQ(format(s, "controller"), "controller=pid");
   EXPECT_EQ(format(s, "search_dir"), "search_dir=last");
   EXPECT_EQ(format(s, "base_pwm"), "base_pwm=150");
-  EXPECT_EQ(format(s, "th_l"), "th_l=475");
+  EXPECT_EQ(format(s, "white_l"), "white_l=150");
+  EXPECT_EQ(format(s, "trim"), "trim=0");
 }
 
 TEST(Params, SetTable) {
@@ -68,7 +69,7 @@ TEST(Params, SetTable) {
       {"base_pwm", "255", lm::SetResult::Ok, "base_pwm=255"},
       {"base_pwm", "256", lm::SetResult::OutOfRange, "base_pwm=255"},
       {"base_pwm", "1.5", lm::SetResult::TooManyDecimals, "base_pwm=255"},
-      {"tick_ms", "9", lm::SetResult::OutOfRange, "tick_ms=50"},
+      {"tick_ms", "9", lm::SetResult::OutOfRange, "tick_ms=20"},
       {"tick_ms", "20", lm::SetResult::Ok, "tick_ms=20"},
       {"temp_c", "-12.5", lm::SetResult::Ok, "temp_c=-12.5"},
       {"temp_c", "86", lm::SetResult::OutOfRange, "temp_c=-12.5"},
@@ -79,7 +80,9 @@ TEST(Params, SetTable) {
       {"line_mode", "weighted", lm::SetResult::Ok, "line_mode=weighted"},
       {"recover_dir", "left", lm::SetResult::Ok, "recover_dir=left"},
       {"recover_dir", "last", lm::SetResult::Ok, "recover_dir=last"},
-      {"th_r", "1024", lm::SetResult::OutOfRange, "th_r=475"},
+      {"black_r", "1024", lm::SetResult::OutOfRange, "black_r=800"},
+      {"trim", "-501", lm::SetResult::OutOfRange, "trim=0"},
+      {"trim", "-500", lm::SetResult::Ok, "trim=-500"},
   };
   lm::Settings s = lm::default_settings();
   for (const auto& c : cases) {

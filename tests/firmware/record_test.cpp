@@ -12,7 +12,7 @@
 namespace {
 
 // CRC of "name@offset:width," over the table; see LayoutPinnedToVersion.
-constexpr uint16_t kLayoutCrc = 61100;
+constexpr uint16_t kLayoutCrc = 55442;
 
 std::vector<uint8_t> encode(const lm::Settings& s, uint8_t generation = 7) {
   lm::RecordEncoder enc;
@@ -28,7 +28,8 @@ lm::Settings custom() {
   s.config.kp_milli = 123456;
   s.config.temperature_dc = -105;
   s.config.controller = lm::ControllerKind::OnOff;
-  s.cal.left = {111, 888, 499};
+  s.cal.left = {111, 888};
+  s.robot.trim_permille = -42;
   return s;
 }
 
@@ -207,15 +208,19 @@ TEST(Record, LayoutPinnedToVersion) {
   }
   uint16_t crc = 0xFFFF;
   for (char c : layout) crc = lm::crc16_ccitt(crc, static_cast<uint8_t>(c));
-  EXPECT_EQ(sizeof(lm::Settings), 76u);
-  EXPECT_EQ(lm::kRecordVersion, 4);
+  EXPECT_EQ(sizeof(lm::Settings), 88u);
+  EXPECT_EQ(lm::kRecordVersion, 5);
   EXPECT_EQ(crc, kLayoutCrc) << "Settings layout changed: bump kRecordVersion and update kLayoutCrc";
 }
 
-// Every byte of the payload belongs to exactly one parameter: the image holds
-// nothing the table does not check on load.
-TEST(Record, EveryPayloadByteIsAParameter) {
+// Every byte of the payload belongs to exactly one parameter but the spare
+// bytes that keep the struct free of padding: the image holds nothing the
+// table does not check on load.
+TEST(Record, EveryPayloadByteIsAParameterOrSpare) {
   std::vector<int> owner(sizeof(lm::Settings), 0);
+  for (size_t b : {offsetof(lm::Settings, config.spare), offsetof(lm::Settings, config.spare) + 1,
+                   offsetof(lm::Settings, robot.spare)})
+    owner.at(b) = 1;
   for (uint8_t i = 0; i < lm::param_count(); ++i) {
     lm::ParamInfo info;
     lm::param_info(i, &info);

@@ -6,9 +6,13 @@
 //   IR at the rail       a tick's readings all >= 1018 or <= 5 for 250 ms: a dead
 //                        LED or an open pull-up reads the 5 V rail, a pulled-out
 //                        signal wire floats to either rail (a black line reads ~800)
-//   IR not changing      one sensor's raw readings stay within 1 LSB for 1 s while
-//                        the robot turns (|left - right| duty >= 100): a real
-//                        sensor is never that quiet, and turning moves it over the floor
+//   IR stuck             over 1 s of turning (|left - right| duty >= 100) a sensor read
+//                        black (at or above its threshold) all the time, or stayed
+//                        within 1 LSB while its partner swung by kSwing or more: turning
+//                        sweeps both sensors over floor and line alike, so a sensor
+//                        that does neither is stuck or offset (a quiet real sensor over
+//                        a plain floor has a quiet partner; a wide line is left behind
+//                        by a turn: no fault)
 //   IR noisy             the 5 samples of one tick 300 LSB or more apart, 3 ticks in 5:
 //                        the line cannot cross a sensor in the 1 ms they take
 //   steering saturated   |u| at the limit for 2 s while following: one motor stalled,
@@ -20,10 +24,12 @@
 //
 //   lm::SensorWatch w;
 //   w.configure(20);                         // tick_ms
-//   lm::Fault f = w.tick(left, right, 5, u_pwm, following, turning, pings, faulted_pings);
+//   lm::Fault f = w.tick(left, right, 5, cal, u_pwm, following, turning, pings, faulted_pings);
 //   if (f != lm::Fault::None) stop_and_report(f);
 #pragma once
 #include <stdint.h>
+
+#include "core/calibration.h"
 
 namespace lm {
 
@@ -42,16 +48,18 @@ class SensorWatch {
   static constexpr uint16_t kRailLow = 5;
   static constexpr uint16_t kNoisySpread = 300;
   static constexpr int16_t kTurningPwm = 100;
+  static constexpr uint16_t kSwing = 200;
 
   void configure(uint16_t tick_ms);
   void reset();
   static constexpr uint8_t kSilentPings = 10;
 
-  // One tick: this tick's raw samples, the controller output, whether the
-  // line controller drives (following) and the wheels differ by kTurningPwm
-  // (turning), and this tick's pings and how many of them were faults.
-  Fault tick(const uint16_t* left, const uint16_t* right, uint8_t n, int16_t u_pwm, bool following, bool turning,
-             uint8_t pings, uint8_t faulted_pings);
+  // One tick: this tick's raw samples, the calibration (thresholds), the
+  // controller output, whether the line controller drives (following) and
+  // the wheels differ by kTurningPwm (turning), and this tick's pings and how
+  // many of them were faults.
+  Fault tick(const uint16_t* left, const uint16_t* right, uint8_t n, const Calibration& cal, int16_t u_pwm,
+             bool following, bool turning, uint8_t pings, uint8_t faulted_pings);
 
  private:
   struct Side {
@@ -60,6 +68,7 @@ class SensorWatch {
     uint8_t noisy;     // bit history of noisy ticks (last 5)
   };
   Fault side(Side& s, const uint16_t* v, uint8_t n, bool turning, uint8_t index);
+  Fault stuck(const Calibration& cal) const;
 
   Side s_[2] = {};
   uint8_t window_ = 0;      // turning ticks in the current stuck window
