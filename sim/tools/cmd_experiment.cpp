@@ -13,6 +13,7 @@
 #include "sim/experiment/output.h"
 #include "sim/experiment/process_pool.h"
 #include "sim/experiment/protocol.h"
+#include "sim/experiment/results.h"
 #include "sim/experiment/session.h"
 #include "sim/experiment/trial_json.h"
 #include "sim/twin/report.h"
@@ -61,16 +62,6 @@ int rerun_trial(ExperimentArgs& a) {
   return 0;
 }
 
-nlohmann::json load_results(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw SimError(path + ": cannot read");
-  try {
-    return nlohmann::json::parse(f);
-  } catch (const nlohmann::json::exception& e) {
-    throw SimError(path + ": not a results.json: " + e.what());
-  }
-}
-
 }  // namespace
 
 Command add_experiment(CLI::App& app) {
@@ -99,7 +90,7 @@ Command add_experiment(CLI::App& app) {
   sub->add_option("--trial", a->trial, "run one trial of the plan again, GROUP:INDEX (e.g. fsm/tuned/encounter:3)");
   add_elf_option(sub, &a->o.elf);
   return Command{sub, [a] {
-                   if (!a->from.empty()) return experiment::finish_session(load_results(a->from), a->out, a->json);
+                   if (!a->from.empty()) return experiment::finish_session(experiment::load_results(a->from), a->out, a->json);
                    if (!a->configs.empty()) a->o.configs = a->configs;
                    if (!a->trial.empty()) return rerun_trial(*a);
                    a->o.tty = isatty(STDERR_FILENO);

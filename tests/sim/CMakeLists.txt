@@ -26,10 +26,18 @@ foreach(f ${LM_SIM_CLI_TESTS})
   include(${f})
 endforeach()
 
+# Tests that lmsim reports what the ELF under test does run a variant built
+# next to it: linemaster_variant.elf (tuned obstacle_mm 300 instead of 250).
+get_filename_component(LM_AVR_BIN_DIR ${LM_FIRMWARE_ELF} DIRECTORY)
+foreach(t sim_results_firmware_test sim_session_test)
+  if(TARGET ${t})
+    target_compile_definitions(${t} PRIVATE LM_FIRMWARE_VARIANT_ELF="${LM_AVR_BIN_DIR}/linemaster_variant.elf")
+  endif()
+endforeach()
+
 # The cross-target vectors compile into the host test as well.
 if(TARGET sim_core_vectors_test)
   target_sources(sim_core_vectors_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/vectors/core_vectors.cpp)
   target_include_directories(sim_core_vectors_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/vectors)
-  get_filename_component(LM_AVR_BIN_DIR ${LM_FIRMWARE_ELF} DIRECTORY)
   target_compile_definitions(sim_core_vectors_test PRIVATE LM_AVR_BIN_DIR="${LM_AVR_BIN_DIR}")
 endif()

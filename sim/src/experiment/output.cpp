@@ -40,14 +40,14 @@ std::string own_command_line() {
   return out;
 }
 
-std::string write_results(const std::string& dir_in, const nlohmann::json& results) {
+std::string write_results(const std::string& dir_in, const ExperimentResults& results) {
   std::string dir = dir_in;
   while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
   make_dirs(dir);
   {
     std::ofstream f(dir + "/results.json");
     if (!f) throw SimError(dir + "/results.json: cannot write");
-    f << results.dump(1) << "\n";
+    f << results_to_json(results).dump(1) << "\n";
   }
   const bool drawn = twin::run_plot_script("plot_results.py", "'" + dir + "'");
   const std::string md = dir + ".md";
@@ -58,28 +58,25 @@ std::string write_results(const std::string& dir_in, const nlohmann::json& resul
   return md;
 }
 
-int finish_session(const nlohmann::json& results, const std::string& out_dir, bool json) {
-  if (json) std::cout << results.dump() << "\n";
+int finish_session(const ExperimentResults& results, const std::string& out_dir, bool json) {
+  if (json) std::cout << results_to_json(results).dump() << "\n";
   else print_results(std::cout, results);
   if (!out_dir.empty()) {
     const std::string md = write_results(out_dir, results);
     if (!json) std::cout << "\n  wrote " << out_dir << "/results.json, the figures in " << out_dir << "/, and " << md
                          << "\n";
   }
-  const nlohmann::json& meta = results["meta"];
-  const nlohmann::json& run = meta["run"];
-  size_t failed = run["trials_failed"].get<size_t>();
-  if (meta.contains("tune_run")) failed += meta["tune_run"]["trials_failed"].get<size_t>();
+  const Meta& meta = results.meta;
+  const size_t failed = meta.run.trials_failed + (meta.tune_run ? meta.tune_run->trials_failed : 0);
   if (!json)
-    std::cout << "  " << run["trials_run"].get<size_t>() << " trials, "
-              << static_cast<long>(run["simulated_s"].get<double>()) << " s simulated, wall time "
-              << static_cast<long>(meta["wall_time_s"].get<double>() + 0.5) << " s on " << meta["jobs"].get<int>()
+    std::cout << "  " << meta.run.trials_run << " trials, " << static_cast<long>(meta.run.simulated_s)
+              << " s simulated, wall time " << static_cast<long>(meta.wall_time_s + 0.5) << " s on " << meta.jobs
               << " processes\n";
   if (failed > 0) {
     std::cerr << "lmsim: " << failed << " trials could not run; the first reasons:\n";
-    for (const auto& f : run["failures"]) std::cerr << "  " << f.get<std::string>() << "\n";
-    if (meta.contains("tune_run"))
-      for (const auto& f : meta["tune_run"]["failures"]) std::cerr << "  " << f.get<std::string>() << "\n";
+    for (const std::string& f : meta.run.failures) std::cerr << "  " << f << "\n";
+    if (meta.tune_run)
+      for (const std::string& f : meta.tune_run->failures) std::cerr << "  " << f << "\n";
     return 1;
   }
   return 0;

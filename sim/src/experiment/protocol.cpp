@@ -2,11 +2,10 @@
 
 #include <sys/stat.h>
 
-#include <cstdio>
 #include <random>
 
-#include "core/config.h"
 #include "sim/error.h"
+#include "sim/experiment/paper_values.h"
 #include "sim/experiment/tracks.h"
 #include "sim/twin/run_config.h"
 
@@ -76,8 +75,8 @@ struct Builder {
   }
 
   void tracking(const ConfigRef& c) {
-    add("tracking", c, "pid", course(c, 150, "pid"), p.tracking_n);
-    add("tracking", c, "onoff", course(c, 150, "onoff"), p.tracking_n);
+    add("tracking", c, "pid", course(c, paper::kTrackingPwm, "pid"), p.tracking_n);
+    add("tracking", c, "onoff", course(c, paper::kTrackingPwm, "onoff"), p.tracking_n);
     for (const char* ctl : {"pid", "onoff"}) {
       TrialSpec s = base(c, figure_track_json());
       s.controller = ctl;
@@ -100,7 +99,7 @@ struct Builder {
       s.max_time_s = p.bench_window_s + 0.2;
       add("obstacle", c, "d" + std::to_string(static_cast<int>(d)), s, p.bench_n);
     }
-    add("obstacle", c, "clear", course(c, 150, "pid"), p.clear_n);
+    add("obstacle", c, "clear", course(c, paper::kTrackingPwm, "pid"), p.clear_n);
   }
 
   TrialSpec encounter(const ConfigRef& c) const {
@@ -135,12 +134,12 @@ struct Builder {
 
   void ablation() {
     const ConfigRef tuned = resolve_config("tuned");
-    add("ablation", tuned, "tracking", course(tuned, 150, "pid"), p.ablation_n);
+    add("ablation", tuned, "tracking", course(tuned, paper::kTrackingPwm, "pid"), p.ablation_n);
     add("ablation", tuned, "encounter", encounter(tuned), p.encounter_n);  // = fsm/tuned/encounter
     lineloss("ablation", tuned, "lineloss-unrecoverable", p.ablation_n, p.hairpin_lost_deg, p.hairpin_lost_deg);
     for (const Ablation& a : ablations()) {
       const ConfigRef c = resolve_config(a.config);
-      if (a.protocol == "tracking") add("ablation", c, a.protocol, course(c, 150, "pid"), p.ablation_n);
+      if (a.protocol == "tracking") add("ablation", c, a.protocol, course(c, paper::kTrackingPwm, "pid"), p.ablation_n);
       else if (a.protocol == "encounter") add("ablation", c, a.protocol, encounter(c), p.encounter_n);
       else lineloss("ablation", c, a.protocol, p.ablation_n, p.hairpin_lost_deg, p.hairpin_lost_deg);
     }
@@ -212,37 +211,54 @@ const std::vector<std::string>& experiment_names() {
 
 namespace {
 
-// "100, 10, 10": the shipped Kp, Ki, Kd, from core/src/config.cpp.
-std::string shipped_gains_text() {
-  const lm::Config c = lm::tuned_config();
-  auto g = [](int32_t milli) {
-    char b[24];
-    std::snprintf(b, sizeof b, "%g", milli / 1000.0);
-    return std::string(b);
-  };
-  return g(c.kp_milli) + ", " + g(c.ki_milli) + ", " + g(c.kd_milli);
+using Changes = std::function<std::string(const ParamDump&, const ParamDump&)>;
+
+// A description that names no setting.
+Changes words(const std::string& text) {
+  return [text](const ParamDump&, const ParamDump&) { return text; };
+}
+
+// "Kp 4.8, Ki 22, Kd 0.18"
+std::string gains(const ParamDump& d) {
+  return "Kp " + param_value(d, "kp") + ", Ki " + param_value(d, "ki") + ", Kd " + param_value(d, "kd");
 }
 
 }  // namespace
 
 const std::vector<Ablation>& ablations() {
+  using D = const ParamDump&;
   static const std::vector<Ablation> list = {
-      {"paper-steer", "tracking", "paper + the sign fixed"},
-      {"paper-steer-median", "tracking", "paper + sign + 5 samples per tick"},
-      {"paper-steer-median-weighted", "tracking", "paper + sign + 5 samples + weighted line position"},
-      {"paper-steer-median-weighted-gains", "tracking", "paper + sign + 5 samples + weighted + tuned gains"},
-      {"tuned-samples-1", "tracking", "samples 1 (paper) instead of 5"},
-      {"tuned-binary", "tracking", "binary sensors (paper) instead of weighted"},
-      {"tuned-steer-away", "tracking", "the printed sign (paper)"},
-      {"tuned-paper-gains", "tracking", "Kp 4.8, Ki 22, Kd 0.18 (paper) instead of " + shipped_gains_text()},
-      {"tuned-no-cond-int", "tracking", "no conditional integration (paper)"},
-      {"tuned-no-turn-slow", "tracking", "no turn slow-down (paper)"},
-      {"tuned-obstacle-200", "encounter", "obstacle threshold 20 cm (paper) instead of 25 cm"},
-      {"tuned-no-forgive", "encounter", "a missing echo breaks the debounce (paper)"},
-      {"tuned-paper-avoid", "encounter", "the printed manoeuvre: forward 0.4 s, no turn back, no pass"},
-      {"tuned-paper-spiral", "encounter", "recovery spiral 5 -> 30 cm (paper) instead of 70 -> 120 cm"},
-      {"tuned-paper-fsm", "encounter", "every obstacle/avoid/recover/search value as printed"},
-      {"tuned-no-search-timeout", "lineloss-unrecoverable", "search spins forever (paper)"},
+      {"paper-steer", "tracking", words("paper + the sign fixed")},
+      {"paper-steer-median", "tracking",
+       [](D a, D) { return "paper + sign + " + param_value(a, "samples") + " samples per tick"; }},
+      {"paper-steer-median-weighted", "tracking",
+       [](D a, D) { return "paper + sign + " + param_value(a, "samples") + " samples + weighted line position"; }},
+      {"paper-steer-median-weighted-gains", "tracking",
+       [](D a, D) { return "paper + sign + " + param_value(a, "samples") + " samples + weighted + tuned gains"; }},
+      {"tuned-samples-1", "tracking",
+       [](D a, D t) { return "samples " + param_value(a, "samples") + " (paper) instead of " + param_value(t, "samples"); }},
+      {"tuned-binary", "tracking",
+       [](D a, D t) {
+         return param_text(a, "line_mode") + " sensors (paper) instead of " + param_text(t, "line_mode");
+       }},
+      {"tuned-steer-away", "tracking", words("the printed sign (paper)")},
+      {"tuned-paper-gains", "tracking", [](D a, D t) { return gains(a) + " (paper) instead of " + gains(t); }},
+      {"tuned-no-cond-int", "tracking", words("no conditional integration (paper)")},
+      {"tuned-no-turn-slow", "tracking", words("no turn slow-down (paper)")},
+      {"tuned-obstacle-200", "encounter",
+       [](D a, D t) {
+         return "obstacle threshold " + param_cm(a, "obstacle_mm") + " (paper) instead of " + param_cm(t, "obstacle_mm");
+       }},
+      {"tuned-no-forgive", "encounter", words("a missing echo breaks the debounce (paper)")},
+      {"tuned-paper-avoid", "encounter",
+       [](D a, D) { return "the printed manoeuvre: forward " + param_s(a, "forward_ms") + ", no turn back, no pass"; }},
+      {"tuned-paper-spiral", "encounter",
+       [](D a, D t) {
+         return "recovery spiral " + param_cm(a, "spiral0_mm") + " -> " + param_cm(a, "spiral_mm") +
+                " (paper) instead of " + param_cm(t, "spiral0_mm") + " -> " + param_cm(t, "spiral_mm");
+       }},
+      {"tuned-paper-fsm", "encounter", words("every obstacle/avoid/recover/search value as printed")},
+      {"tuned-no-search-timeout", "lineloss-unrecoverable", words("search spins forever (paper)")},
   };
   return list;
 }

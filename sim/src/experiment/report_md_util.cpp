@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/error.h"
+
 namespace lmsim::experiment::md {
 
 void Doc::figure(const std::string& file, const std::string& caption) {
@@ -22,35 +24,51 @@ std::string fixed(double v, int decimals) {
   return s;
 }
 
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
 std::string duration(double s) {
   const long t = std::lround(s);
   if (t < 60) return std::to_string(t) + " s";
   return std::to_string(t / 60) + " min " + std::to_string(t % 60) + " s";
 }
 
-std::string interval(const nlohmann::json& p, int decimals) {
-  if (!p.is_array() || p.size() != 2) return "-";
-  return "[" + fixed(p[0].get<double>(), decimals) + ", " + fixed(p[1].get<double>(), decimals) + "]";
+std::string interval(double lo, double hi, int decimals) {
+  return "[" + fixed(lo, decimals) + ", " + fixed(hi, decimals) + "]";
 }
 
-int count(const nlohmann::json& s) { return s.is_object() && s.contains("n") ? s["n"].get<int>() : 0; }
+std::string interval(const Interval& p, int decimals) { return interval(p[0], p[1], decimals); }
 
-std::string field(const nlohmann::json& s, const char* key, int decimals) {
-  if (count(s) == 0 || !s.contains(key) || s[key].is_null()) return "-";
-  return fixed(s[key].get<double>(), decimals);
+std::string pct(double v, int decimals) { return fixed(v, decimals) + " %"; }
+
+int count(const Summary& s) { return static_cast<int>(s.n); }
+
+std::string field(const Summary& s, double Summary::*member, int decimals) {
+  if (s.n == 0) return "-";
+  return fixed(s.*member, decimals);
 }
 
-std::string mean(const nlohmann::json& s, int decimals) { return field(s, "mean", decimals); }
+std::string mean(const Summary& s, int decimals) { return field(s, &Summary::mean, decimals); }
 
-std::string mean_sd(const nlohmann::json& s, int decimals) {
-  if (count(s) == 0) return "-";
-  if (count(s) == 1) return mean(s, decimals);
-  return mean(s, decimals) + " +- " + field(s, "sd", decimals);
+std::string mean_sd(const Summary& s, int decimals) {
+  if (s.n == 0) return "-";
+  if (s.n == 1) return mean(s, decimals);
+  return mean(s, decimals) + " +- " + field(s, &Summary::stddev, decimals);
 }
 
-std::string ci(const nlohmann::json& s, int decimals) {
-  if (count(s) < 2) return "-";
-  return interval(s["ci95"], decimals);
+std::string ci(const Summary& s, int decimals) {
+  if (s.n < 2) return "-";
+  return interval(s.ci95_low, s.ci95_high, decimals);
+}
+
+const ParamDump& firmware(const ExperimentResults& r, const std::string& config) {
+  const auto it = r.meta.firmware.find(config);
+  if (it == r.meta.firmware.end())
+    throw SimError("the results have no parameter dump of the firmware under '" + config + "' (meta.firmware)");
+  return it->second;
 }
 
 std::string p_value(double p) {

@@ -11,13 +11,12 @@
 #include "sim/error.h"
 #include "sim/experiment/analysis.h"
 #include "sim/experiment/protocol.h"
+#include "sim/experiment/results_firmware.h"
 #include "sim/experiment/runner.h"
 #include "sim/experiment/tune.h"
 
 namespace lmsim::experiment {
 namespace {
-
-using nlohmann::json;
 
 Protocol protocol_for(const SessionOptions& o) {
   Protocol p = o.quick ? Protocol::quick_protocol() : Protocol::full();
@@ -30,16 +29,6 @@ Protocol protocol_for(const SessionOptions& o) {
 }
 
 void append(Plan& to, const Plan& from) { to.groups.insert(to.groups.end(), from.groups.begin(), from.groups.end()); }
-
-}  // namespace
-
-namespace {
-
-json stats_json(const RunStats& s) {
-  return {{"trials_requested", s.trials_requested}, {"trials_run", s.trials_run}, {"trials_failed", s.trials_failed},
-          {"wall_s", s.wall_s}, {"simulated_s", s.simulated_s}, {"worker_wall_s", s.worker_wall_s},
-          {"failures", s.failures}};
-}
 
 }  // namespace
 
@@ -69,9 +58,21 @@ void require_elf(const std::string& path) {
     throw SimError(path + ": not an ELF file (expected the firmware's .elf, e.g. build/avr/bin/linemaster.elf)");
 }
 
+// The parameter dump of the ELF under every configuration the plan runs, and
+// under both presets (the report quotes the paper's settings, and `tuned` is
+// the ablations' baseline and has the shipped gains): once each.
+std::map<std::string, ParamDump> firmware_dumps(const std::string& elf, const Plan& plan) {
+  std::map<std::string, std::string> paths = {{"paper", "paper"}, {"tuned", "tuned"}};  // label -> preset or file
+  for (const Group& g : plan.groups)
+    if (!g.trials.empty()) paths.emplace(g.config, g.trials.front().config);
+  std::map<std::string, ParamDump> out;
+  for (const auto& [label, path] : paths) out[label] = firmware_param_dump(elf, path);
+  return out;
+}
+
 }  // namespace
 
-json run_session(const SessionOptions& o) {
+ExperimentResults run_session(const SessionOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   require_elf(o.elf);
   const Protocol p = protocol_for(o);
@@ -93,16 +94,17 @@ json run_session(const SessionOptions& o) {
   RunOptions ro{o.jobs, o.tty, o.quiet};
   RunStats st1, st2;
   if (!o.quiet) std::fprintf(stderr, "lmsim experiment %s: %zu groups\n", o.experiment.c_str(), first.groups.size());
+  const std::map<std::string, ParamDump> firmware = firmware_dumps(o.elf, first);
   const Results res = run_plan(first, ro, &st1);
 
-  json results = analyze_results(plan, res, p);
+  ExperimentResults results = analyze_results(plan, res, p, firmware);
   if (tune) {
     const TuneFinding f = find_ultimate(tune_points(sweep, res));
-    const std::vector<GainSet> sets = gain_sets(f);
+    const std::vector<GainSet> sets = gain_sets(f, firmware.at("tuned"));
     const Plan verify = tune_verify_plan(to, sets);
     if (!o.quiet) std::fprintf(stderr, "lmsim: verifying %zu gain sets on the course\n", sets.size());
     const Results vres = run_plan(verify, ro, &st2);
-    results["tune"] = tune_json(to, f, sets, verify, vres);
+    results.tune = tune_result(to, f, sets, verify, vres);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // CPU time of this process and its (finished) workers: what an idle machine needs.
@@ -112,24 +114,22 @@ json run_session(const SessionOptions& o) {
   auto cpu = [](const rusage& u) {
     return u.ru_utime.tv_sec + u.ru_stime.tv_sec + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
   };
-  json meta = {{"experiment", o.experiment},
-               {"quick", o.quick},
-               {"command", o.command_line},
-               {"base_seed", o.seed},
-               {"seeds", "trial i of every group: base_seed * 1000 + i"},
-               {"jobs", o.jobs},
-               {"elf", o.elf},
-               {"elf_fingerprint", file_fingerprint(o.elf)},
-               {"configs", o.configs},
-               {"wall_time_s", wall},
-               {"cpu_time_s", cpu(self) + cpu(children)},
-               {"load_average_1min", [] {
-                  double l[1] = {0};
-                  return getloadavg(l, 1) == 1 ? l[0] : -1.0;
-                }()},
-               {"run", stats_json(st1)}};
-  if (tune) meta["tune_run"] = stats_json(st2);
-  results["meta"] = meta;
+  Meta& m = results.meta;
+  m.experiment = o.experiment;
+  m.quick = o.quick;
+  m.command = o.command_line;
+  m.base_seed = o.seed;
+  m.seeds = "trial i of every group: base_seed * 1000 + i";
+  m.jobs = o.jobs;
+  m.elf = o.elf;
+  m.elf_fingerprint = file_fingerprint(o.elf);
+  m.configs = o.configs;
+  m.wall_time_s = wall;
+  m.cpu_time_s = cpu(self) + cpu(children);
+  double load[1] = {0};
+  if (getloadavg(load, 1) == 1) m.load_average_1min = load[0];
+  m.run = st1;
+  if (tune) m.tune_run = st2;
   return results;
 }
 

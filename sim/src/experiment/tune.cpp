@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <utility>
 
-#include "core/config.h"
 #include "core/ziegler_nichols.h"
 #include "sim/experiment/analysis.h"
 #include "sim/experiment/paper_values.h"
@@ -12,8 +11,6 @@
 
 namespace lmsim::experiment {
 namespace {
-
-using nlohmann::json;
 
 constexpr const char* kLost = "lost the line";
 
@@ -146,7 +143,7 @@ TuneFinding find_ultimate(const std::vector<TunePoint>& points) {
   return f;
 }
 
-std::vector<GainSet> gain_sets(const TuneFinding& f) {
+std::vector<GainSet> gain_sets(const TuneFinding& f, const ParamDump& shipped) {
   std::vector<GainSet> s;
   auto zn = [&s](const std::string& name, double ku, double tu, const std::string& source) {
     const lm::PidGains g = lm::ziegler_nichols_classic(static_cast<int32_t>(std::lround(ku * 1000)),
@@ -160,8 +157,7 @@ std::vector<GainSet> gain_sets(const TuneFinding& f) {
   }
   s.push_back(GainSet{"paper-zn", paper::kZnKp, paper::kZnKi, paper::kZnKd, "the paper's ZN gains"});
   s.push_back(GainSet{"paper-fine", paper::kFineKp, paper::kFineKi, paper::kFineKd, "the paper's fine-tuned gains"});
-  const lm::Config shipped = lm::tuned_config();
-  s.push_back(GainSet{"shipped", shipped.kp_milli / 1000.0, shipped.ki_milli / 1000.0, shipped.kd_milli / 1000.0,
+  s.push_back(GainSet{"shipped", param_number(shipped, "kp"), param_number(shipped, "ki"), param_number(shipped, "kd"),
                       "the tuned default"});
   return s;
 }
@@ -178,36 +174,32 @@ Plan tune_verify_plan(const TuneOptions& o, const std::vector<GainSet>& sets) {
   return plan;
 }
 
-json tune_json(const TuneOptions& o, const TuneFinding& f, const std::vector<GainSet>& sets, const Plan& verify,
-               const Results& res) {
-  json points = json::array();
-  for (const TunePoint& p : f.points)
-    points.push_back({{"kp", p.kp}, {"seeds", p.seeds}, {"on_line", p.on_line}, {"verdict", p.verdict},
-                      {"period_s", p.period_s}, {"amplitude_cm", p.amplitude_cm}, {"error_mean_cm", p.error_mean_cm}});
-  json gains = json::array();
+Tune tune_result(const TuneOptions& o, const TuneFinding& f, const std::vector<GainSet>& sets, const Plan& verify,
+                 const Results& res) {
+  Tune t;
+  t.config = o.config.label;
+  t.base_pwm = o.base_pwm;
+  t.straight_cm = o.straight_cm;
+  t.seeds = o.seeds;
+  t.skip_s = o.skip_s;
+  t.points = f.points;
+  t.found = f.found;
+  t.ku_first = f.ku_first;
+  t.tu_first_s = f.tu_first_s;
+  t.edge_found = f.edge_found;
+  t.ku_edge = f.ku_edge;
+  t.tu_edge_s = f.tu_edge_s;
+  t.edge_reason = f.edge_reason;
+  t.paper = TunePaper{paper::kKu, paper::kTuS};
   for (const GainSet& g : sets) {
-    json row = {{"name", g.name}, {"kp", g.kp}, {"ki", g.ki}, {"kd", g.kd}, {"source", g.source}};
+    TunedGains row{g.name, g.kp, g.ki, g.kd, g.source, std::nullopt};
     if (const Group* grp = verify.find(group_name(o, g.name))) {
       const auto it = res.find(grp->name);
-      if (it != res.end()) row["course"] = analyze_tracking(it->second, {})["pid"];
+      if (it != res.end()) row.course = analyze_course(it->second);
     }
-    gains.push_back(row);
+    t.gains.push_back(row);
   }
-  return {{"config", o.config.label},
-          {"base_pwm", o.base_pwm},
-          {"straight_cm", o.straight_cm},
-          {"seeds", o.seeds},
-          {"skip_s", o.skip_s},
-          {"points", points},
-          {"found", f.found},
-          {"ku_first", f.ku_first},
-          {"tu_first_s", f.tu_first_s},
-          {"edge_found", f.edge_found},
-          {"ku_edge", f.ku_edge},
-          {"tu_edge_s", f.tu_edge_s},
-          {"edge_reason", f.edge_reason},
-          {"paper", {{"ku", paper::kKu}, {"tu_s", paper::kTuS}}},
-          {"gains", gains}};
+  return t;
 }
 
 }  // namespace lmsim::experiment

@@ -16,23 +16,24 @@ std::vector<TrialRecord> course(const std::vector<double>& means, bool completed
 }
 
 TEST(ExperimentAnalysis, TrackingTableAgainstKnownValues) {
-  const nlohmann::json j = analyze_tracking(course({1, 2, 3, 4}), course({3, 4, 5, 6}));
-  const nlohmann::json& e = j["pid"]["error_cm"];
-  EXPECT_EQ(e["n"], 4);
-  EXPECT_DOUBLE_EQ(e["mean"].get<double>(), 2.5);
-  EXPECT_NEAR(e["sd"].get<double>(), 1.290994449, 1e-9);
-  EXPECT_NEAR(e["ci95"][0].get<double>(), 2.5 - 3.182446305 * 1.290994449 / 2, 1e-6);
-  EXPECT_NEAR(e["ci95"][1].get<double>(), 2.5 + 3.182446305 * 1.290994449 / 2, 1e-6);
-  EXPECT_EQ(e["min"], 1.0);
-  EXPECT_EQ(e["max"], 4.0);
-  EXPECT_NEAR(j["welch"]["t"].get<double>(), 2.190890230, 1e-8);
-  EXPECT_NEAR(j["welch"]["df"].get<double>(), 6.0, 1e-9);
-  EXPECT_NEAR(j["welch"]["p_one_tailed"].get<double>(), 0.0354938, 2e-6);
-  EXPECT_NEAR(j["cohens_d"].get<double>(), 2 / 1.290994449, 1e-8);
-  EXPECT_NEAR(j["improvement_mean_pct"].get<double>(), 100 * 2 / 4.5, 1e-9);
-  EXPECT_NEAR(j["improvement_sd_pct"].get<double>(), 0, 1e-9);
-  EXPECT_EQ(j["pid"]["completed"], 4);
-  EXPECT_NEAR(j["pid"]["rmse_pooled_cm"].get<double>(), std::sqrt((1 + 4 + 9 + 16) / 4.0), 1e-12);
+  const Tracking j = analyze_tracking(course({1, 2, 3, 4}), course({3, 4, 5, 6}));
+  const Summary& e = j.pid.error_cm;
+  EXPECT_EQ(e.n, 4u);
+  EXPECT_DOUBLE_EQ(e.mean, 2.5);
+  EXPECT_NEAR(e.stddev, 1.290994449, 1e-9);
+  EXPECT_NEAR(e.ci95_low, 2.5 - 3.182446305 * 1.290994449 / 2, 1e-6);
+  EXPECT_NEAR(e.ci95_high, 2.5 + 3.182446305 * 1.290994449 / 2, 1e-6);
+  EXPECT_EQ(e.min, 1.0);
+  EXPECT_EQ(e.max, 4.0);
+  ASSERT_TRUE(j.welch);
+  EXPECT_NEAR(j.welch->t, 2.190890230, 1e-8);
+  EXPECT_NEAR(j.welch->df, 6.0, 1e-9);
+  EXPECT_NEAR(j.welch->p_one_tailed, 0.0354938, 2e-6);
+  EXPECT_NEAR(j.cohens_d.value(), 2 / 1.290994449, 1e-8);
+  EXPECT_NEAR(j.improvement_mean_pct.value(), 100 * 2 / 4.5, 1e-9);
+  EXPECT_NEAR(j.improvement_sd_pct.value(), 0, 1e-9);
+  EXPECT_EQ(j.pid.completed, 4);
+  EXPECT_NEAR(j.pid.rmse_pooled_cm, std::sqrt((1 + 4 + 9 + 16) / 4.0), 1e-12);
 }
 
 TEST(ExperimentAnalysis, TrialsThatNeverFollowedDoNotCount) {
@@ -41,34 +42,36 @@ TEST(ExperimentAnalysis, TrialsThatNeverFollowedDoNotCount) {
   TrialRecord broken;
   broken.ok = false;
   pid.push_back(broken);
-  const nlohmann::json j = analyze_tracking(pid, {});
-  EXPECT_EQ(j["pid"]["trials"], 3);
-  EXPECT_EQ(j["pid"]["ran"], 2);
-  EXPECT_EQ(j["pid"]["completed"], 0);
-  EXPECT_EQ(j["pid"]["error_cm"]["n"], 1);
-  EXPECT_FALSE(j.contains("welch"));
+  const Tracking j = analyze_tracking(pid, {});
+  EXPECT_EQ(j.pid.trials, 3);
+  EXPECT_EQ(j.pid.ran, 2);
+  EXPECT_EQ(j.pid.completed, 0);
+  EXPECT_EQ(j.pid.error_cm.n, 1u);
+  EXPECT_FALSE(j.welch);
+  EXPECT_FALSE(j.cohens_d);
+  EXPECT_EQ(j.pid.failure_places.size(), 1u);  // both ended at the same place
 }
 
 TEST(ExperimentAnalysis, ThePapersOwnNumbers) {
-  const nlohmann::json c = paper_consistency();
+  const PaperChecks c = paper_consistency();
   const double h_pid = 2.009575234 * 0.34 / std::sqrt(50.0), h_onoff = 2.009575234 * 0.52 / std::sqrt(50.0);
-  EXPECT_NEAR(c["pid_ci_implied"][0].get<double>(), 1.18 - h_pid, 1e-6);  // 1.0834, printed 1.06
-  EXPECT_NEAR(c["pid_ci_implied"][1].get<double>(), 1.18 + h_pid, 1e-6);  // 1.2766, printed 1.30
-  EXPECT_NEAR(c["onoff_ci_implied"][0].get<double>(), 2.08 - h_onoff, 1e-6);
-  EXPECT_NEAR(c["cohens_d_implied"].get<double>(), 0.9 / std::sqrt((0.52 * 0.52 + 0.34 * 0.34) / 2), 1e-9);  // 2.049
-  EXPECT_NEAR(c["welch"]["t"].get<double>(), 10.24315771, 1e-6);
-  EXPECT_NEAR(c["welch"]["df"].get<double>(), 84.42234647, 1e-6);  // printed 98: the pooled test's
-  EXPECT_EQ(c["pooled"]["df"], 98);
-  EXPECT_LT(c["welch"]["p_one_tailed"].get<double>(), 1e-15);
-  EXPECT_NEAR(c["improvement_mean_pct_implied"].get<double>(), 43.269, 1e-3);
-  EXPECT_NEAR(c["improvement_sd_pct_implied"].get<double>(), 34.615, 1e-3);
-  EXPECT_NEAR(c["power_weighted_ma_implied"].get<double>(), 407.8, 1e-9);  // printed 412
-  EXPECT_NEAR(c["power_duty_sum_pct"].get<double>(), 100, 1e-9);
-  EXPECT_NEAR(c["power_runtime_h_at_printed_ma"].get<double>(), 2200 / 412.0, 1e-9);  // 5.34, printed 5.2
-  EXPECT_NEAR(c["detection_mean_of_rows_pct"].get<double>(), 95.75, 1e-9);  // printed overall 96.7
+  EXPECT_NEAR(c.pid_ci_implied[0], 1.18 - h_pid, 1e-6);  // 1.0834, printed 1.06
+  EXPECT_NEAR(c.pid_ci_implied[1], 1.18 + h_pid, 1e-6);  // 1.2766, printed 1.30
+  EXPECT_NEAR(c.onoff_ci_implied[0], 2.08 - h_onoff, 1e-6);
+  EXPECT_NEAR(c.cohens_d_implied, 0.9 / std::sqrt((0.52 * 0.52 + 0.34 * 0.34) / 2), 1e-9);  // 2.049
+  EXPECT_NEAR(c.welch.t, 10.24315771, 1e-6);
+  EXPECT_NEAR(c.welch.df, 84.42234647, 1e-6);  // printed 98: the pooled test's
+  EXPECT_EQ(c.pooled.df, 98);
+  EXPECT_LT(c.welch.p_one_tailed, 1e-15);
+  EXPECT_NEAR(c.improvement_mean_pct_implied, 43.269, 1e-3);
+  EXPECT_NEAR(c.improvement_sd_pct_implied, 34.615, 1e-3);
+  EXPECT_NEAR(c.power_weighted_ma_implied, 407.8, 1e-9);  // printed 412
+  EXPECT_NEAR(c.power_duty_sum_pct, 100, 1e-9);
+  EXPECT_NEAR(c.power_runtime_h_at_printed_ma, 2200 / 412.0, 1e-9);  // 5.34, printed 5.2
+  EXPECT_NEAR(c.detection_mean_of_rows_pct, 95.75, 1e-9);  // printed overall 96.7
   // Table VII's intervals do follow from its means and SDs.
-  EXPECT_NEAR(c["fsm_ci"][0]["implied"][0].get<double>(), 1.157370, 1e-6);
-  EXPECT_NEAR(c["fsm_ci"][3]["implied"][1].get<double>(), 3.727357, 1e-6);
+  EXPECT_NEAR(c.fsm_ci.at(0).implied[0], 1.157370, 1e-6);
+  EXPECT_NEAR(c.fsm_ci.at(3).implied[1], 3.727357, 1e-6);
 }
 
 TEST(ExperimentAnalysis, BenchCountsPings) {
@@ -83,22 +86,22 @@ TEST(ExperimentAnalysis, BenchCountsPings) {
   r[1].window_pings.correct = 38;
   r[1].window_pings.longest_correct_run = 2;
   r[0].obstacle_mm = 250;
-  const nlohmann::json j = analyze_bench(20, r);
-  EXPECT_DOUBLE_EQ(j["detection_pct"].get<double>(), 97.5);
-  EXPECT_DOUBLE_EQ(j["debounced_pct"].get<double>(), 50);
-  EXPECT_DOUBLE_EQ(j["recognized_pct"].get<double>(), 50);
-  EXPECT_EQ(j["reaction_ms"]["n"], 1);
-  EXPECT_NEAR(j["reaction_ms"]["mean"].get<double>(), 200, 1e-9);
-  EXPECT_DOUBLE_EQ(j["threshold_cm"].get<double>(), 25);
+  const BenchRow j = analyze_bench(20, r);
+  EXPECT_DOUBLE_EQ(j.detection_pct, 97.5);
+  EXPECT_DOUBLE_EQ(j.debounced_pct, 50);
+  EXPECT_DOUBLE_EQ(j.recognized_pct, 50);
+  EXPECT_EQ(j.reaction_ms.n, 1u);
+  EXPECT_NEAR(j.reaction_ms.mean, 200, 1e-9);
+  EXPECT_DOUBLE_EQ(j.threshold_cm, 25);
 }
 
 TEST(ExperimentAnalysis, PowerWeightsThePapersCurrents) {
   TrialRecord t;
   t.mode_s = {60, 25, 8, 5, 2};  // the paper's duty, in seconds
-  const nlohmann::json j = analyze_power({t});
-  EXPECT_NEAR(j["weighted_ma"].get<double>(), 407.8, 1e-9);
-  EXPECT_NEAR(j["modes"][1]["duty_pct"].get<double>(), 25, 1e-9);
-  EXPECT_NEAR(j["runtime_h"].get<double>(), 2200 / 407.8, 1e-9);
+  const Power j = analyze_power({t});
+  EXPECT_NEAR(j.weighted_ma, 407.8, 1e-9);
+  EXPECT_NEAR(j.modes.at(1).duty_pct, 25, 1e-9);
+  EXPECT_NEAR(j.runtime_h, 2200 / 407.8, 1e-9);
 }
 
 TEST(ExperimentAnalysis, FsmIntervalsAndSuccess) {
@@ -107,15 +110,15 @@ TEST(ExperimentAnalysis, FsmIntervalsAndSuccess) {
   loss[0].events.search_s = 3;
   loss[0].events.found_s = 3.4;
   loss[0].completed = true;
-  const nlohmann::json j = analyze_fsm(enc, loss);
-  EXPECT_NEAR(j["detect_to_avoid"]["s"]["mean"].get<double>(), 1.1, 1e-12);
-  EXPECT_DOUBLE_EQ(j["detect_to_avoid"]["success_pct"].get<double>(), 100);
-  EXPECT_NEAR(j["avoid_completion"]["s"]["mean"].get<double>(), 2.9, 1e-12);
-  EXPECT_DOUBLE_EQ(j["avoid_completion"]["success_pct"].get<double>(), 50);
-  EXPECT_DOUBLE_EQ(j["reacquisition"]["success_pct"].get<double>(), 50);
-  EXPECT_NEAR(j["threshold_to_brake_ms"]["mean"].get<double>(), 250, 1e-9);
-  EXPECT_NEAR(j["recovery"]["s"]["mean"].get<double>(), 0.4, 1e-12);
-  EXPECT_DOUBLE_EQ(j["recovery"]["success_pct"].get<double>(), 100);
+  const Fsm j = analyze_fsm(enc, loss);
+  EXPECT_NEAR(j.detect_to_avoid.s.mean, 1.1, 1e-12);
+  EXPECT_DOUBLE_EQ(j.detect_to_avoid.success_pct, 100);
+  EXPECT_NEAR(j.avoid_completion.s.mean, 2.9, 1e-12);
+  EXPECT_DOUBLE_EQ(j.avoid_completion.success_pct, 50);
+  EXPECT_DOUBLE_EQ(j.reacquisition.success_pct, 50);
+  EXPECT_NEAR(j.threshold_to_brake_ms.mean, 250, 1e-9);
+  EXPECT_NEAR(j.recovery.s.mean, 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(j.recovery.success_pct, 100);
 }
 
 }  // namespace

@@ -109,6 +109,47 @@ TEST(ExperimentProtocol, AblationsHaveBaselinesAndFiles) {
   }
 }
 
+// The descriptions quote the two parameter dumps, never the host build of core/.
+TEST(ExperimentProtocol, AblationsQuoteTheFirmwaresSettings) {
+  ParamDump tuned = {{"samples", "5"},        {"line_mode", "weighted"}, {"kp", "100.000"},   {"ki", "10.000"},
+                     {"kd", "10.000"},        {"obstacle_mm", "300"},    {"forward_ms", "900"}, {"spiral0_mm", "700"},
+                     {"spiral_mm", "1200"}};
+  ParamDump paper = tuned;
+  for (const auto& [k, v] : ParamDump{{"samples", "1"}, {"line_mode", "binary"}, {"kp", "4.800"}, {"ki", "22.000"},
+                                      {"kd", "0.180"}, {"obstacle_mm", "200"}, {"forward_ms", "400"},
+                                      {"spiral0_mm", "50"}, {"spiral_mm", "300"}})
+    paper[k] = v;
+  const std::map<std::string, std::string> want = {
+      {"tuned-samples-1", "samples 1 (paper) instead of 5"},
+      {"tuned-binary", "binary sensors (paper) instead of weighted"},
+      {"tuned-paper-gains", "Kp 4.8, Ki 22, Kd 0.18 (paper) instead of Kp 100, Ki 10, Kd 10"},
+      {"tuned-obstacle-200", "obstacle threshold 20 cm (paper) instead of 30 cm"},
+      {"tuned-paper-avoid", "the printed manoeuvre: forward 0.4 s, no turn back, no pass"},
+      {"tuned-paper-spiral", "recovery spiral 5 cm -> 30 cm (paper) instead of 70 cm -> 120 cm"},
+      {"paper-steer-median", "paper + sign + 1 samples per tick"},  // the dump given as the ablation's own
+      {"tuned-steer-away", "the printed sign (paper)"},
+  };
+  size_t seen = 0;
+  for (const Ablation& a : ablations()) {
+    const auto it = want.find(a.config);
+    if (it == want.end()) continue;
+    EXPECT_EQ(a.changes(paper, tuned), it->second) << a.config;
+    ++seen;
+  }
+  EXPECT_EQ(seen, want.size());
+  EXPECT_EQ(ablations().front().changes({}, {}), "paper + the sign fixed");  // words only: no setting needed
+  for (const Ablation& a : ablations()) {
+    if (a.config != "tuned-obstacle-200") continue;
+    paper.erase("obstacle_mm");
+    try {
+      a.changes(paper, tuned);
+      ADD_FAILURE() << "a dump without obstacle_mm was quoted";
+    } catch (const SimError& e) {
+      EXPECT_NE(std::string(e.what()).find("'obstacle_mm'"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ExperimentProtocol, QuickIsSmall) {
   const Plan full = plan_experiment("all", Protocol::full(), both(), "fw.elf", 1);
   const Plan quick = plan_experiment("all", Protocol::quick_protocol(), both(), "fw.elf", 1);

@@ -13,64 +13,96 @@
 
 namespace {
 
+using lmsim::experiment::test::paper_dump;
 using lmsim::experiment::test::summary;
 using lmsim::experiment::test::tune_results;
+using lmsim::experiment::test::tuned_dump;
 
-using nlohmann::json;
 using namespace lmsim::experiment;
 
-json meta() {
-  return {{"command", "lmsim experiment all --out docs/results"},
-          {"run", {{"trials_run", 1450}, {"simulated_s", 46800.0}}},
-          {"elf", std::string(LM_SOURCE_DIR) + "/build/avr/bin/linemaster.elf"},
-          {"elf_fingerprint", "42572 B, fnv1a64 1c76"},
-          {"base_seed", 7},
-          {"quick", false},
-          {"wall_time_s", 344.2},
-          {"jobs", 2},
-          {"cpu_time_s", 683.4},
-          {"load_average_1min", 1.96}};
+Meta meta() {
+  Meta m;
+  m.command = "lmsim experiment all --out docs/results";
+  m.run.trials_run = 1450;
+  m.run.simulated_s = 46800;
+  m.elf = std::string(LM_SOURCE_DIR) + "/build/avr/bin/linemaster.elf";
+  m.elf_fingerprint = "42572 B, fnv1a64 1c76";
+  m.base_seed = 7;
+  m.quick = false;
+  m.wall_time_s = 344.2;
+  m.jobs = 2;
+  m.cpu_time_s = 683.4;
+  m.load_average_1min = 1.96;
+  m.firmware = {{"paper", paper_dump()}, {"tuned", tuned_dump()}, {"tuned-paper-fsm", paper_dump()}};
+  m.firmware["tuned-paper-fsm"]["kp"] = "100.000";  // the tuned line following, the printed manoeuvre
+  return m;
 }
 
-json course_group(int trials, int completed, const json& error_cm, double progress_m, double follow, double worst) {
-  return {{"trials", trials},        {"completed", completed},   {"error_cm", error_cm},
-          {"progress_m_mean", progress_m}, {"follow_fraction", follow}, {"worst_frame_cm", worst}};
+CourseGroup course_group(int trials, int completed, const Summary& error_cm, double progress_m, double follow,
+                         double worst) {
+  CourseGroup g = lmsim::experiment::test::course(trials, completed, error_cm);
+  g.progress_m_mean = progress_m;
+  g.follow_fraction = follow;
+  g.worst_frame_cm = worst;
+  return g;
 }
 
-json figure(double pid_rmse, double onoff_rmse) {
-  return {{"pid", {{"rmse_cm", summary(10, pid_rmse, 0.19, 0.6, 1.3, 0.8, 1.1)}}},
-          {"onoff", {{"rmse_cm", summary(10, onoff_rmse, 0.08, 0.8, 1.1, 0.9, 1.0)}}}};
+Figure figure(double pid_rmse, double onoff_rmse) {
+  Figure f;
+  f.pid.rmse_cm = summary(10, pid_rmse, 0.19, 0.6, 1.3, 0.8, 1.1);
+  f.onoff.rmse_cm = summary(10, onoff_rmse, 0.08, 0.8, 1.1, 0.9, 1.0);
+  return f;
+}
+
+Tracking comparison(const CourseGroup& pid, const CourseGroup& onoff, const Welch& w, double d, double mean_pct,
+                    double sd_pct) {
+  Tracking t;
+  t.pid = pid;
+  t.onoff = onoff;
+  t.welch = w;
+  t.cohens_d = d;
+  t.improvement_mean_pct = mean_pct;
+  t.improvement_sd_pct = sd_pct;
+  return t;
 }
 
 // The tracking section as the analysis writes it: the paper as printed and the tuned firmware.
-json tracking(double pid_cm = 0.552, double onoff_cm = 0.829, double fig_pid = 0.941, double fig_onoff = 0.938) {
-  json tuned = {{"pid", course_group(50, 50, summary(50, pid_cm, 0.091, 0.36, 0.79, 0.53, 0.57), 18.1, 0.99, 4.61)},
-                {"onoff", course_group(50, 49, summary(50, onoff_cm, 0.031, 0.74, 0.87, 0.82, 0.834), 18.1, 0.99, 5.38)},
-                {"welch", {{"t", 21.634}, {"df", 59.92}, {"p_one_tailed", 1e-12}}},
-                {"cohens_d", 4.331},
-                {"improvement_mean_pct", 33.41},
-                {"improvement_sd_pct", -198.3},
-                {"figure", figure(fig_pid, fig_onoff)}};
-  json paper = {{"pid", course_group(50, 0, summary(50, 4.22, 1.62, 0.16, 5.71, 3.76, 4.68), 0.46, 0.051, 9.1)},
-                {"onoff", course_group(50, 0, summary(50, 6.62, 2.51, 0.16, 8.51, 5.91, 7.33), 0.29, 0.023, 9.9)},
-                {"welch", {{"t", 5.67}, {"df", 83.7}, {"p_one_tailed", 9.9e-8}}},
-                {"cohens_d", 1.13},
-                {"improvement_mean_pct", 36.2},
-                {"improvement_sd_pct", 35.5}};
+std::map<std::string, Tracking> tracking(double pid_cm = 0.552, double onoff_cm = 0.829, double fig_pid = 0.941,
+                                         double fig_onoff = 0.938) {
+  Tracking tuned = comparison(course_group(50, 50, summary(50, pid_cm, 0.091, 0.36, 0.79, 0.53, 0.57), 18.1, 0.99, 4.61),
+                              course_group(50, 49, summary(50, onoff_cm, 0.031, 0.74, 0.87, 0.82, 0.834), 18.1, 0.99, 5.38),
+                              Welch{21.634, 59.92, 1e-12, 2e-12}, 4.331, 33.41, -198.3);
+  tuned.figure = figure(fig_pid, fig_onoff);
+  const Tracking paper = comparison(course_group(50, 0, summary(50, 4.22, 1.62, 0.16, 5.71, 3.76, 4.68), 0.46, 0.051, 9.1),
+                                    course_group(50, 0, summary(50, 6.62, 2.51, 0.16, 8.51, 5.91, 7.33), 0.29, 0.023, 9.9),
+                                    Welch{5.67, 83.7, 9.9e-8, 2e-7}, 1.13, 36.2, 35.5);
   return {{"paper", paper}, {"tuned", tuned}};
 }
 
 // One speed row, enough for a report without tracking.
-json speed_rows_for_closing() {
-  return json::array({{{"pwm", 100}, {"trials", 2}, {"completed", 2}, {"completion", 1.0},
-                       {"error_cm", {{"n", 2}, {"mean", 0.5}}}, {"straight_speed_m_s", {{"n", 2}, {"mean", 0.25}}},
-                       {"course_speed_m_s", {{"n", 2}, {"mean", 0.24}}}, {"rmse_pooled_cm", 0.7}}});
+std::vector<SpeedRow> speed_rows_for_closing() {
+  SpeedRow r;
+  r.pwm = 100;
+  r.trials = 2;
+  r.completed = 2;
+  r.completion = 1;
+  r.error_cm = summary(2, 0.5, 0, 0.5, 0.5, 0.5, 0.5);
+  r.straight_speed_m_s = summary(2, 0.25, 0, 0.25, 0.25, 0.25, 0.25);
+  r.course_speed_m_s = summary(2, 0.24, 0, 0.24, 0.24, 0.24, 0.24);
+  r.rmse_pooled_cm = 0.7;
+  return {r};
 }
 
 // The smallest results every report has: the run and Table IV.
-json base() { return {{"meta", meta()}, {"tracking", tracking()}}; }
+ExperimentResults base() {
+  ExperimentResults r;
+  r.meta = meta();
+  r.tracking = tracking();
+  r.paper_checks = paper_consistency();
+  return r;
+}
 
-std::string report(const json& r, bool figures = false) { return results_markdown(r, "results", figures); }
+std::string report(const ExperimentResults& r, bool figures = false) { return results_markdown(r, "results", figures); }
 
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
@@ -112,17 +144,18 @@ TEST(ReportMdHeader, RunTableFromTheMeta) {
 
 // A run that could not read the load average says nothing rather than "-1.0".
 TEST(ReportMdHeader, LoadAverageNotRecorded) {
-  json r = base();
-  r["meta"].erase("load_average_1min");
+  ExperimentResults r = base();
+  r.meta.load_average_1min.reset();
   EXPECT_EQ(line(report(r), "| wall time |"),
             "| wall time | 5 min 44 s on 2 worker processes; 683 s of CPU (1-minute load average at the end: -) |");
 }
 
 TEST(ReportMdHeader, QuickRunTuneTrialsAndAPathOutsideTheTree) {
-  json r = base();
-  r["meta"]["quick"] = true;
-  r["meta"]["tune_run"] = {{"trials_run", 50}};
-  r["meta"]["elf"] = "/opt/fw/linemaster.elf";
+  ExperimentResults r = base();
+  r.meta.quick = true;
+  r.meta.tune_run = RunStats{};
+  r.meta.tune_run->trials_run = 50;
+  r.meta.elf = "/opt/fw/linemaster.elf";
   const std::string md = report(r);
   EXPECT_TRUE(has(md, "(1450 distinct trials + 50 for the tuning check). Do not edit"));
   EXPECT_EQ(line(md, "| protocol |"), "| protocol | **quick** (a few trials per group: a smoke test, not results) |");
@@ -141,12 +174,15 @@ TEST(ReportMdClosing, TrackingFiguresAndWallTime) {
 // `lmsim experiment speed --out DIR` (no tracking at all) and `tracking --config
 // tuned` (no paper) write a report too; the closing note says what there is.
 TEST(ReportMdClosing, WithoutTrackingOrWithoutThePaper) {
-  json r = {{"meta", meta()}, {"speed", {{"tuned", speed_rows_for_closing()}}}};
+  ExperimentResults r;
+  r.meta = meta();
+  r.speed["tuned"] = speed_rows_for_closing();
+  r.paper_checks = paper_consistency();
   std::string c;
   ASSERT_NO_THROW(c = section(report(r), "## Closing note"));
   EXPECT_EQ(line(c, "The full run"), "The full run took **5 min 44 s** of wall time on 2 processes (683 s of CPU).");
   r = base();
-  r["tracking"].erase("paper");
+  r.tracking.erase("paper");
   ASSERT_NO_THROW(c = section(report(r), "## Closing note"));
   EXPECT_EQ(line(c, "Mean tracking error"),
             "Mean tracking error at base PWM 150 (per-trial mean |lateral error|, n = 50 each): **default (tuned PID) "
@@ -162,7 +198,7 @@ TEST(ReportMdSections, OnlyTrackingLeavesTheOtherTablesOut) {
                               "## Reproducing", "## Closing note"})
     EXPECT_TRUE(has(md, present)) << present;
   for (const char* absent : {"## Table V ", "## Table VI ", "## Table VII ", "## Table VIII", "## Ziegler-Nichols",
-                             "## Ablations", "## What the paper's own numbers say", "Every parameter on which",
+                             "## Ablations", "Every parameter on which",
                              "**Speed sweep**", "**Detection**", "**State machine**", "**Power**",
                              "Ziegler-Nichols on the twin**"})
     EXPECT_FALSE(has(md, absent)) << absent;
@@ -188,10 +224,12 @@ TEST(ReportMdKeyFigures, TrackingWithThePaperAsPrinted) {
 // ---- Table IV
 
 TEST(ReportMdTracking, RowsPerConfigurationPaperAndTunedFirst) {
-  json r = base();
+  ExperimentResults r = base();
   // "alpha" sorts before "paper" in the JSON object; the table still lists paper and tuned first.
-  r["tracking"]["alpha"] = {{"pid", course_group(1, 0, summary_of({0.7}), 1, 1, 1)},
-                            {"onoff", course_group(1, 1, summary_of({}), 1, 1, 1)}};
+  Tracking alpha;
+  alpha.pid = course_group(1, 0, lmsim::stats::summarize({0.7}), 1, 1, 1);
+  alpha.onoff = course_group(1, 1, lmsim::stats::summarize({}), 1, 1, 1);
+  r.tracking["alpha"] = alpha;
   const std::string t = section(report(r), "## Table IV");
   const std::vector<std::string> rows = {
       "| twin `paper` | on-off | 0/50 | 6.62 | 2.51 | 0.16 | 8.51 | [5.91, 7.33] |",
@@ -222,8 +260,8 @@ TEST(ReportMdTracking, WelchRowsWithPValueFormatting) {
 
 TEST(ReportMdTracking, ReadsWhatTheAnalysisWrites) {
   using lmsim::experiment::test::course_trials;
-  json r = base();
-  r["tracking"]["tuned"] = analyze_tracking(course_trials({1, 2, 3, 4}), course_trials({3, 4, 5, 6}));
+  ExperimentResults r = base();
+  r.tracking["tuned"] = analyze_tracking(course_trials({1, 2, 3, 4}), course_trials({3, 4, 5, 6}));
   const std::string t = section(report(r), "## Table IV");
   // mean 2.5, SD 1.291, CI 2.5 +- 3.1824 * 1.291 / 2; Welch t 2.19, df 6, p 0.0355, d 1.549
   EXPECT_TRUE(has(t, "| twin `tuned` | PID | 4/4 | 2.50 | 1.29 | 1.00 | 4.00 | [0.45, 4.55] |\n")) << t;
@@ -242,11 +280,11 @@ TEST(ReportMdTracking, DefaultParagraphWhenPidWins) {
 
 // The sentences that depend on the data go the other way when the data does.
 TEST(ReportMdTracking, DefaultParagraphFollowsTheImprovementTheSdsAndTheCompletions) {
-  json r = base();
-  json& v = r["tracking"]["tuned"];
-  v["improvement_mean_pct"] = 52.0;
-  v["onoff"]["completed"] = 50;
-  v["onoff"]["error_cm"]["sd"] = 0.2;
+  ExperimentResults r = base();
+  Tracking& v = r.tracking["tuned"];
+  v.improvement_mean_pct = 52.0;
+  v.onoff.completed = 50;
+  v.onoff.error_cm.stddev = 0.2;
   const std::string t = section(report(r), "## Table IV");
   EXPECT_TRUE(has(t, "(p < 1e-10, d = 4.33), as much as the paper's 43 % or more. ")) << t;
   EXPECT_TRUE(has(t, "The PID's error is also the more consistent from robot to robot (SD 0.09 vs 0.20 cm). ")) << t;
@@ -256,8 +294,8 @@ TEST(ReportMdTracking, DefaultParagraphFollowsTheImprovementTheSdsAndTheCompleti
 
 TEST(ReportMdTracking, DefaultParagraphWhenOnOffIsNotWorse) {
   for (const double pid : {0.904, 0.829}) {  // worse, and a tie: PID must be strictly lower to "beat"
-    json r = base();
-    r["tracking"] = tracking(pid, 0.829);
+    ExperimentResults r = base();
+    r.tracking = tracking(pid, 0.829);
     const std::string t = section(report(r), "## Table IV");
     EXPECT_FALSE(has(t, "PID beats on-off")) << pid;
     EXPECT_TRUE(has(t, "**Default (`tuned`).** On-off is not worse than PID here (0.83 vs " +
@@ -274,8 +312,8 @@ TEST(ReportMdTracking, PaperParagraphFromItsRuns) {
 
 // No on-off figure run: no sentence comparing RMSEs with "-".
 TEST(ReportMdFigure, NoComparisonWithoutBothFigures) {
-  json r = base();
-  r["tracking"]["tuned"]["figure"]["onoff"]["rmse_cm"] = {{"n", 0}};
+  ExperimentResults r = base();
+  r.tracking["tuned"].figure->onoff.rmse_cm = Summary{};
   const std::string t = section(report(r), "## Table IV");
   EXPECT_FALSE(has(t, "On this short track the tuned PID's RMSE is")) << t;
 }
@@ -301,8 +339,8 @@ TEST(ReportMdFigure, SentenceFollowsTheRmse) {
       {1.30, 0.938, "above the on-off's (1.30 vs 0.94 cm). ", true},
   };
   for (const FigCase& c : cases) {
-    json r = base();
-    r["tracking"] = tracking(0.552, 0.829, c.pid_rmse, c.onoff_rmse);
+    ExperimentResults r = base();
+    r.tracking = tracking(0.552, 0.829, c.pid_rmse, c.onoff_rmse);
     const std::string f = section(report(r), "### The Fig.");
     EXPECT_TRUE(has(f, std::string("On this short track the tuned PID's RMSE is ") + c.comparison)) << c.pid_rmse << "\n" << f;
     EXPECT_EQ(has(f, "Over the whole course the PID's mean error is lower (0.55 vs 0.83 cm, Table IV). "), c.whole_course)
@@ -311,15 +349,15 @@ TEST(ReportMdFigure, SentenceFollowsTheRmse) {
 }
 
 TEST(ReportMdFigure, WholeCourseSentenceSaysWhenPidIsNotLower) {
-  json r = base();
-  r["tracking"] = tracking(0.904, 0.829, 1.30, 0.938);
+  ExperimentResults r = base();
+  r.tracking = tracking(0.904, 0.829, 1.30, 0.938);
   const std::string f = section(report(r), "### The Fig.");
   EXPECT_TRUE(has(f, "Over the whole course the PID's mean error is not lower (0.90 vs 0.83 cm, Table IV). ")) << f;
 }
 
 TEST(ReportMdFigure, NoSentenceWithoutTheTunedFigure) {
-  json r = base();
-  r["tracking"]["tuned"].erase("figure");
+  ExperimentResults r = base();
+  r.tracking["tuned"].figure.reset();
   const std::string f = section(report(r), "### The Fig.");
   EXPECT_FALSE(has(f, "On this short track"));
   EXPECT_FALSE(has(f, "twin `tuned`"));
@@ -327,30 +365,33 @@ TEST(ReportMdFigure, NoSentenceWithoutTheTunedFigure) {
 
 // ---- Table V
 
-json speed_row(int pwm, int completed, double error_cm, const json& places = json::object()) {
+SpeedRow speed_row(int pwm, int completed, double error_cm, const std::map<std::string, int>& places = {}) {
   const double v = pwm / 400.0;
-  return {{"pwm", pwm},
-          {"trials", 40},
-          {"completed", completed},
-          {"completion", completed / 40.0},
-          {"straight_speed_m_s", summary(40, v - 0.01, 0.01, v - 0.02, v, v - 0.012, v - 0.008)},
-          {"course_speed_m_s", summary(40, v - 0.003, 0.01, v - 0.02, v, v - 0.01, v)},
-          {"error_cm", summary(40, error_cm, 0.081, error_cm - 0.1, error_cm + 0.3, error_cm - 0.02, error_cm + 0.02)},
-          {"rmse_pooled_cm", error_cm + 0.237},
-          {"failure_places", places}};
+  SpeedRow r;
+  r.pwm = pwm;
+  r.trials = 40;
+  r.ran = 40;
+  r.completed = completed;
+  r.completion = completed / 40.0;
+  r.straight_speed_m_s = summary(40, v - 0.01, 0.01, v - 0.02, v, v - 0.012, v - 0.008);
+  r.course_speed_m_s = summary(40, v - 0.003, 0.01, v - 0.02, v, v - 0.01, v);
+  r.error_cm = summary(40, error_cm, 0.081, error_cm - 0.1, error_cm + 0.3, error_cm - 0.02, error_cm + 0.02);
+  r.rmse_pooled_cm = error_cm + 0.237;
+  r.failure_places = places;
+  return r;
 }
 
-json speed(const std::vector<double>& errors, int done_175 = 38, int done_200 = 30) {
+std::vector<SpeedRow> speed(const std::vector<double>& errors, int done_175 = 38, int done_200 = 30) {
   const int pwms[] = {100, 125, 150, 175, 200};
-  json rows = json::array();
+  std::vector<SpeedRow> rows;
   for (size_t i = 0; i < errors.size(); ++i)
     rows.push_back(speed_row(pwms[i], i == 3 ? done_175 : i == 4 ? done_200 : 40, errors[i]));
   return rows;
 }
 
 TEST(ReportMdSpeed, TwinRowsUnderThePapersRowForTheirPwm) {
-  json r = base();
-  r["speed"]["tuned"] = speed({0.523, 0.6, 0.61, 0.7, 0.9});
+  ExperimentResults r = base();
+  r.speed["tuned"] = speed({0.523, 0.6, 0.61, 0.7, 0.9});
   const std::string s = section(report(r), "## Table V ");
   EXPECT_TRUE(has(s, "| 100 | paper | 0.25 | - | 0.80 | 0.27 | 1.5 | 0.89 | (40 trials) |\n"
                      "| 100 | twin `tuned` | 0.24 | 0.25 | 0.52 | 0.08 | 0.82 | 0.76 | 40/40 |\n"
@@ -366,8 +407,8 @@ TEST(ReportMdSpeed, TwinRowsUnderThePapersRowForTheirPwm) {
 }
 
 TEST(ReportMdSpeed, ErrorGrowingSteadily) {
-  json r = base();
-  r["speed"]["tuned"] = speed({0.52, 0.6, 0.6, 0.7, 0.9});  // equal neighbours still count as growing
+  ExperimentResults r = base();
+  r.speed["tuned"] = speed({0.52, 0.6, 0.6, 0.7, 0.9});  // equal neighbours still count as growing
   const std::string s = section(report(r), "## Table V ");
   EXPECT_TRUE(has(s, "The error grows with speed as in the paper (0.52 / 0.60 / 0.60 / 0.70 / 0.90 cm), and completion "
                      "falls: 38/40 at PWM 175 and 30/40 at PWM 200."))
@@ -376,8 +417,8 @@ TEST(ReportMdSpeed, ErrorGrowingSteadily) {
 }
 
 TEST(ReportMdSpeed, ErrorNotGrowingSteadily) {
-  json r = base();
-  r["speed"]["tuned"] = speed({0.52, 0.6, 0.54, 2.76, 1.47});
+  ExperimentResults r = base();
+  r.speed["tuned"] = speed({0.52, 0.6, 0.54, 2.76, 1.47});
   const std::string s = section(report(r), "## Table V ");
   EXPECT_TRUE(has(s, "The error is higher at PWM 200 than at PWM 100 but does not grow steadily as in the paper "
                      "(0.52 / 0.60 / 0.54 / 2.76 / 1.47 cm at PWM 100 / 125 / 150 / 175 / 200)"))
@@ -386,9 +427,9 @@ TEST(ReportMdSpeed, ErrorNotGrowingSteadily) {
 }
 
 TEST(ReportMdSpeed, WhereTheFailedTrialsEnded) {
-  json r = base();
-  r["speed"]["tuned"] = speed({0.52, 0.6, 0.6, 0.7, 0.9});
-  r["speed"]["tuned"][3]["failure_places"] = {{"R15 right 135 deg at s = 13.2 m", 1}, {"a straight", 6}};
+  ExperimentResults r = base();
+  r.speed["tuned"] = speed({0.52, 0.6, 0.6, 0.7, 0.9});
+  r.speed["tuned"][3].failure_places = {{"R15 right 135 deg at s = 13.2 m", 1}, {"a straight", 6}};
   const std::string s = section(report(r), "## Table V ");
   EXPECT_TRUE(has(s, "Where the failed trials lost the line for good: R15 right 135 deg at s = 13.2 m (1), a straight "
                      "(6) at PWM 175; none at PWM 200."))
@@ -396,10 +437,10 @@ TEST(ReportMdSpeed, WhereTheFailedTrialsEnded) {
 }
 
 TEST(ReportMdSpeed, NoDiscussionWithoutAllFiveSpeeds) {
-  json r = base();
-  r["speed"]["tuned"] = speed({0.52, 0.6, 0.6, 0.7});
-  r["speed"]["paper"] = speed({2.69, 3.35});
-  for (json& row : r["speed"]["paper"]) row["completed"] = 0;
+  ExperimentResults r = base();
+  r.speed["tuned"] = speed({0.52, 0.6, 0.6, 0.7});
+  r.speed["paper"] = speed({2.69, 3.35});
+  for (SpeedRow& row : r.speed["paper"]) row.completed = 0;
   const std::string s = section(report(r), "## Table V ");
   EXPECT_TRUE(has(s, "| 175 | twin `tuned` |"));
   EXPECT_FALSE(has(s, "| 200 | twin `tuned` |"));
@@ -410,26 +451,26 @@ TEST(ReportMdSpeed, NoDiscussionWithoutAllFiveSpeeds) {
 }
 
 TEST(ReportMdSpeed, PaperTrialsThatCompletedAreCounted) {
-  json r = base();
-  r["speed"]["paper"] = speed({2.69, 3.35});
-  r["speed"]["paper"][1]["completed"] = 3;
-  r["speed"]["paper"][0]["completed"] = 0;
+  ExperimentResults r = base();
+  r.speed["paper"] = speed({2.69, 3.35});
+  r.speed["paper"][1].completed = 3;
+  r.speed["paper"][0].completed = 0;
   const std::string s = section(report(r), "## Table V ");
   EXPECT_TRUE(has(s, "**`paper`.** 3 of 80 trials over all speeds completed.")) << s;
   EXPECT_FALSE(has(s, "No trial at any speed completed"));
 }
 
 TEST(ReportMdSpeed, ErrorFallingWithSpeedIsNotCalledHigherAtTheTop) {
-  json r = base();
-  r["speed"]["tuned"] = speed({1.0, 0.9, 0.8, 0.7, 0.6});
+  ExperimentResults r = base();
+  r.speed["tuned"] = speed({1.0, 0.9, 0.8, 0.7, 0.6});
   const std::string s = section(report(r), "## Table V ");
   EXPECT_TRUE(has(s, "The error does not grow with speed as in the paper (1.00 / 0.90 / 0.80 / 0.70 / 0.60 cm")) << s;
   EXPECT_FALSE(has(s, "higher at PWM 200"));
 }
 
 TEST(ReportMdSpeed, EveryTrialCompletedSaysSoAndNothingAboutFailures) {
-  json r = base();
-  r["speed"]["tuned"] = speed({0.52, 0.6, 0.6, 0.7, 0.9}, 40, 40);
+  ExperimentResults r = base();
+  r.speed["tuned"] = speed({0.52, 0.6, 0.6, 0.7, 0.9}, 40, 40);
   const std::string s = section(report(r), "## Table V ");
   EXPECT_TRUE(has(s, ", and every trial completed at PWM 175 (40/40) and 200 (40/40).\n")) << s;
   EXPECT_FALSE(has(s, "completion falls"));
@@ -438,8 +479,8 @@ TEST(ReportMdSpeed, EveryTrialCompletedSaysSoAndNothingAboutFailures) {
 
 // Only PWM 200 lost robots: the paragraph says so, not "the two highest speeds".
 TEST(ReportMdSpeed, OnlyTheTopSpeedFailing) {
-  json r = base();
-  r["speed"]["tuned"] = speed({0.52, 0.6, 0.6, 0.7, 0.9}, 40, 30);
+  ExperimentResults r = base();
+  r.speed["tuned"] = speed({0.52, 0.6, 0.6, 0.7, 0.9}, 40, 30);
   const std::string s = section(report(r), "## Table V ");
   EXPECT_TRUE(has(s, "the twin says that at PWM 200 this sensor layout")) << s;
   EXPECT_TRUE(has(s, "so the error at PWM 200 understates the difficulty.")) << s;
@@ -448,9 +489,9 @@ TEST(ReportMdSpeed, OnlyTheTopSpeedFailing) {
 
 // The paragraph reads each speed's own row, whatever the order.
 TEST(ReportMdSpeed, ParagraphReadsRowsByPwm) {
-  json r = base();
-  json rows = speed({0.52, 0.6, 0.6, 0.7, 0.9});
-  r["speed"]["tuned"] = json::array({rows[4], rows[3], rows[2], rows[1], rows[0]});
+  ExperimentResults r = base();
+  const std::vector<SpeedRow> rows = speed({0.52, 0.6, 0.6, 0.7, 0.9});
+  r.speed["tuned"] = {rows[4], rows[3], rows[2], rows[1], rows[0]};
   const std::string s = section(report(r), "## Table V ");
   EXPECT_TRUE(has(s, "(0.24 / 0.36 / 0.49 m/s at PWM 100 / 150 / 200")) << s;
   EXPECT_TRUE(has(s, "38/40 at PWM 175 and 30/40 at PWM 200")) << s;
@@ -458,8 +499,8 @@ TEST(ReportMdSpeed, ParagraphReadsRowsByPwm) {
 
 // Twin rows go under the paper's row for their own PWM, whatever the array's order or gaps.
 TEST(ReportMdSpeed, RowsMatchedByPwmNotPosition) {
-  json r = base();
-  r["speed"]["tuned"] = json::array({speed_row(200, 30, 0.9), speed_row(100, 40, 0.52)});
+  ExperimentResults r = base();
+  r.speed["tuned"] = {speed_row(200, 30, 0.9), speed_row(100, 40, 0.52)};
   const std::string s = section(report(r), "## Table V ");
   EXPECT_TRUE(has(s, "| 100 | twin `tuned` | 0.24 | 0.25 | 0.52 |")) << s;
   EXPECT_TRUE(has(s, "| 200 | twin `tuned` | 0.49 | 0.50 | 0.90 |")) << s;
@@ -468,50 +509,59 @@ TEST(ReportMdSpeed, RowsMatchedByPwmNotPosition) {
 
 // ---- Table VI
 
-json obstacle_config(double threshold_cm) {
-  json rows = json::array();
-  for (const double d : {10.0, 20.0, 30.0, 40.0})
-    rows.push_back({{"distance_cm", d},
-                    {"encounters", 25},
-                    {"detection_pct", 99.28},
-                    {"debounced_pct", 100.0},
-                    {"recognized_pct", d < threshold_cm ? 100.0 : 0.0},
-                    {"threshold_cm", threshold_cm},
-                    {"reaction_ms", d < threshold_cm ? summary(25, 203.4, 10, 190, 220, 198.2, 208.6) : json{{"n", 0}}}});
-  return {{"rows", rows},
-          {"false_positives",
-           {{"runs", 10}, {"pings", 9759.0}, {"near_pings", 3.0}, {"false_positive_pct", 0.03074}, {"km", 0.184},
-            {"hours", 0.135}, {"false_detect_entries", 0}, {"false_avoid_entries", 1}}}};
+Obstacle obstacle_config(double threshold_cm) {
+  Obstacle o;
+  for (const double d : {10.0, 20.0, 30.0, 40.0}) {
+    BenchRow row;
+    row.distance_cm = d;
+    row.encounters = 25;
+    row.detection_pct = 99.28;
+    row.debounced_pct = 100;
+    row.recognized_pct = d < threshold_cm ? 100.0 : 0.0;
+    row.threshold_cm = threshold_cm;
+    if (d < threshold_cm) row.reaction_ms = summary(25, 203.4, 10, 190, 220, 198.2, 208.6);
+    o.rows.push_back(row);
+  }
+  FalsePositives& fp = o.false_positives;
+  fp.runs = 10;
+  fp.pings = 9759;
+  fp.near_pings = 3;
+  fp.false_positive_pct = 0.03074;
+  fp.km = 0.184;
+  fp.hours = 0.135;
+  fp.false_detect_entries = 0;
+  fp.false_avoid_entries = 1;
+  return o;
 }
 
 // `lmsim experiment obstacle --config paper --out DIR`: no tuned rows.
 TEST(ReportMdObstacle, OnlyThePaperConfiguration) {
-  json r = base();
-  r["obstacle"]["paper"] = obstacle_config(20);
+  ExperimentResults r = base();
+  r.obstacle["paper"] = obstacle_config(20);
   std::string o;
   ASSERT_NO_THROW(o = section(report(r), "## Table VI "));
   EXPECT_TRUE(has(o, "**Response.** On the stand the robot (`paper`) brakes 203 ms after")) << o;
-  // With both, the sentence is about the shipped firmware, whatever the JSON order.
-  r["obstacle"]["paper"]["rows"][0]["reaction_ms"]["mean"] = 251.0;
-  r["obstacle"]["tuned"] = obstacle_config(25);
+  // With both, the sentence is about the shipped firmware, whatever the name order.
+  r.obstacle["paper"].rows[0].reaction_ms.mean = 251.0;
+  r.obstacle["tuned"] = obstacle_config(25);
   o = section(report(r), "## Table VI ");
   EXPECT_TRUE(has(o, "**Response.** On the stand the robot brakes 203 ms after")) << o;
 }
 
 // Twin rows go under the paper's row for their own distance.
 TEST(ReportMdObstacle, RowsMatchedByDistanceNotPosition) {
-  json r = base();
-  r["obstacle"]["tuned"] = obstacle_config(25);
-  json& rows = r["obstacle"]["tuned"]["rows"];
-  rows = json::array({rows[0], rows[3]});  // 10 and 40 cm only
+  ExperimentResults r = base();
+  r.obstacle["tuned"] = obstacle_config(25);
+  std::vector<BenchRow>& rows = r.obstacle["tuned"].rows;
+  rows = {rows[0], rows[3]};  // 10 and 40 cm only
   const std::string o = section(report(r), "## Table VI ");
   EXPECT_TRUE(has(o, "| 40 cm | twin `tuned` (threshold 25 cm) | 99.3 | 100 | 0 |")) << o;
   EXPECT_FALSE(has(o, "| 20 cm | twin `tuned`")) << o;
 }
 
 TEST(ReportMdObstacle, RowsFalsePositivesAndResponse) {
-  json r = base();
-  r["obstacle"]["tuned"] = obstacle_config(25);
+  ExperimentResults r = base();
+  r.obstacle["tuned"] = obstacle_config(25);
   const std::string md = report(r);
   const std::string o = section(md, "## Table VI ");
   EXPECT_TRUE(has(o, "| 10 cm | paper | 99.2 | - | - | 0.3 | 45 | [44.2, 45.8] | 25 |\n"
@@ -532,42 +582,44 @@ TEST(ReportMdObstacle, RowsFalsePositivesAndResponse) {
 
 // ---- Table VII
 
-json metric(const json& s, double success_pct) { return {{"s", s}, {"success_pct", success_pct}}; }
+FsmTiming metric(const Summary& s, double success_pct) { return {s, success_pct}; }
 
-json fsm_tuned() {
-  return {{"encounters", 50},
-          {"reached", 50},
-          {"line_losses", 50},
-          {"detect_to_avoid", metric(summary(50, 1.1, 0.0, 1.1, 1.1, 1.1, 1.1), 100)},
-          {"detect_to_brake", metric(summary(50, 0.1, 0.0, 0.1, 0.1, 0.1, 0.1), 100)},
-          {"avoid_completion", metric(summary(49, 6.2, 0.0, 6.2, 6.2, 6.2, 6.2), 98)},
-          {"reacquisition", metric(summary(48, 2.237, 0.73, 1.5, 4.0, 2.03, 2.45), 96)},
-          {"recovery", metric(summary(37, 0.171, 0.12, 0.05, 0.5, 0.13, 0.21), 74)},
-          {"threshold_to_brake_ms", summary(50, 303.2, 65.1, 200, 450, 284.9, 321.6)},
-          {"stop_gap_cm", summary(50, 11.62, 2.71, 5, 16, 10.8, 12.4)},
-          {"encounters_with_contact_pct", 2.0},
-          {"encounters_looped_pct", 0.0},
-          {"encounters_completed_pct", 96.0}};
+Fsm fsm_tuned() {
+  Fsm f;
+  f.encounters = 50;
+  f.reached = 50;
+  f.line_losses = 50;
+  f.detect_to_avoid = metric(summary(50, 1.1, 0.0, 1.1, 1.1, 1.1, 1.1), 100);
+  f.detect_to_brake = metric(summary(50, 0.1, 0.0, 0.1, 0.1, 0.1, 0.1), 100);
+  f.avoid_completion = metric(summary(49, 6.2, 0.0, 6.2, 6.2, 6.2, 6.2), 98);
+  f.reacquisition = metric(summary(48, 2.237, 0.73, 1.5, 4.0, 2.03, 2.45), 96);
+  f.recovery = metric(summary(37, 0.171, 0.12, 0.05, 0.5, 0.13, 0.21), 74);
+  f.threshold_to_brake_ms = summary(50, 303.2, 65.1, 200, 450, 284.9, 321.6);
+  f.stop_gap_cm = summary(50, 11.62, 2.71, 5, 16, 10.8, 12.4);
+  f.encounters_with_contact_pct = 2.0;
+  f.encounters_looped_pct = 0.0;
+  f.encounters_completed_pct = 96.0;
+  return f;
 }
 
 // The printed manoeuvre: no line losses run, and braking without a valid threshold crossing.
-json fsm_paper_fsm() {
-  json f = fsm_tuned();
-  f["reached"] = 48;
-  f["line_losses"] = 0;
-  f["avoid_completion"] = metric(summary(50, 2.9, 0.0, 2.9, 2.9, 2.9, 2.9), 74);
-  f["reacquisition"] = metric(summary(50, 1.87, 0.06, 1.8, 2.0, 1.86, 1.89), 0);
-  f["recovery"] = metric(json{{"n", 0}}, 0);
-  f["threshold_to_brake_ms"] = {{"n", 0}};
-  f["stop_gap_cm"] = summary(50, 6.71, 2.04, 3, 10, 6.1, 7.3);
-  f["encounters_with_contact_pct"] = 26.0;
-  f["encounters_completed_pct"] = 0.0;
+Fsm fsm_paper_fsm() {
+  Fsm f = fsm_tuned();
+  f.reached = 48;
+  f.line_losses = 0;
+  f.avoid_completion = metric(summary(50, 2.9, 0.0, 2.9, 2.9, 2.9, 2.9), 74);
+  f.reacquisition = metric(summary(50, 1.87, 0.06, 1.8, 2.0, 1.86, 1.89), 0);
+  f.recovery = metric(Summary{}, 0);
+  f.threshold_to_brake_ms = Summary{};
+  f.stop_gap_cm = summary(50, 6.71, 2.04, 3, 10, 6.1, 7.3);
+  f.encounters_with_contact_pct = 26.0;
+  f.encounters_completed_pct = 0.0;
   return f;
 }
 
 TEST(ReportMdFsm, RowsWithTrialsFromEncountersOrLineLosses) {
-  json r = base();
-  r["fsm"] = {{"tuned", fsm_tuned()}, {"tuned-paper-fsm", fsm_paper_fsm()}};
+  ExperimentResults r = base();
+  r.fsm = {{"tuned", fsm_tuned()}, {"tuned-paper-fsm", fsm_paper_fsm()}};
   const std::string f = section(report(r), "## Table VII ");
   EXPECT_TRUE(has(f, "| Detect to avoid | paper | 1.20 | 0.15 | 100 % | [1.16, 1.24] | 50 |\n"
                      "| Detect to avoid | twin `tuned` | 1.10 | 0.00 | 100 % | [1.10, 1.10] | 50 |\n"
@@ -582,8 +634,8 @@ TEST(ReportMdFsm, RowsWithTrialsFromEncountersOrLineLosses) {
 }
 
 TEST(ReportMdFsm, MoreTableOneColumnPerConfiguration) {
-  json r = base();
-  r["fsm"] = {{"tuned", fsm_tuned()}, {"tuned-paper-fsm", fsm_paper_fsm()}};
+  ExperimentResults r = base();
+  r.fsm = {{"tuned", fsm_tuned()}, {"tuned-paper-fsm", fsm_paper_fsm()}};
   const std::string f = section(report(r), "## Table VII ");
   EXPECT_TRUE(has(f, "| more (encounters) | twin `tuned` | twin `tuned-paper-fsm` | \n|---|---|---|\n")) << f;
   EXPECT_EQ(line(f, "| reached the box"), "| reached the box and braked | 50/50 | 48/50 | ");
@@ -595,8 +647,8 @@ TEST(ReportMdFsm, MoreTableOneColumnPerConfiguration) {
 }
 
 TEST(ReportMdFsm, ParagraphsPerConfigurationPresent) {
-  json r = base();
-  r["fsm"] = {{"tuned", fsm_tuned()}};
+  ExperimentResults r = base();
+  r.fsm = {{"tuned", fsm_tuned()}};
   std::string md = report(r);
   std::string f = section(md, "## Table VII ");
   EXPECT_TRUE(has(f, "**Default.** Detect to avoid takes 1.10 s: 0.10 s of confirmation")) << f;
@@ -610,9 +662,9 @@ TEST(ReportMdFsm, ParagraphsPerConfigurationPresent) {
             "- **State machine** (tuned, n = 50): detect to avoid 1.10 s, avoid completion 6.20 s, reacquisition 2.24 s "
             "(96 %), recovery from a line loss 0.17 s (74 %); paper 1.2 / 3.1 / 2.8 / 3.5 s.");
 
-  json paper = fsm_tuned();
-  paper["recovery"] = metric(summary(40, 1.99, 4.92, 0.1, 20, 0.42, 3.56), 0);
-  r["fsm"] = {{"paper", paper}, {"tuned-paper-fsm", fsm_paper_fsm()}};
+  Fsm paper = fsm_tuned();
+  paper.recovery = metric(summary(40, 1.99, 4.92, 0.1, 20, 0.42, 3.56), 0);
+  r.fsm = {{"paper", paper}, {"tuned-paper-fsm", fsm_paper_fsm()}};
   md = report(r);
   f = section(md, "## Table VII ");
   EXPECT_FALSE(has(f, "**Default.**"));
@@ -627,8 +679,8 @@ TEST(ReportMdFsm, ParagraphsPerConfigurationPresent) {
 
 TEST(ReportMdFsm, ReadsWhatTheAnalysisWrites) {
   const std::vector<TrialRecord> enc = lmsim::experiment::test::two_encounters();
-  json r = base();
-  r["fsm"]["tuned"] = analyze_fsm(enc, {});
+  ExperimentResults r = base();
+  r.fsm["tuned"] = analyze_fsm(enc, {});
   const std::string f = section(report(r), "## Table VII ");
   EXPECT_TRUE(has(f, "| Avoid completion | twin `tuned` | 2.90 | 0.00 | 50 % | [2.90, 2.90] | 2 |\n")) << f;
   EXPECT_TRUE(has(f, "| Line reacquisition | twin `tuned` | 1.00 | 0.00 | 50 % | [1.00, 1.00] | 2 |\n")) << f;
@@ -639,15 +691,15 @@ TEST(ReportMdFsm, ReadsWhatTheAnalysisWrites) {
 
 // ---- Table VIII
 
-json power(const std::array<double, 5>& mode_s) {
+Power power(const std::array<double, 5>& mode_s) {
   TrialRecord t;
   for (size_t i = 0; i < mode_s.size(); ++i) t.mode_s[i] = mode_s[i];
   return analyze_power({t});
 }
 
 TEST(ReportMdPower, DutyAndWeightedCurrentPerConfiguration) {
-  json r = base();
-  r["power"] = {{"tuned", power({64.4, 16.4, 11.3, 7.8, 0.1})}, {"paper", power({4.4, 0, 0, 95.4, 0.2})}};
+  ExperimentResults r = base();
+  r.power = {{"tuned", power({64.4, 16.4, 11.3, 7.8, 0.1})}, {"paper", power({4.4, 0, 0, 95.4, 0.2})}};
   const std::string p = section(report(r), "## Table VIII");
   EXPECT_TRUE(has(p, "| mode | current (mA) | paper duty | paper weighted (mA) | twin `paper` duty | weighted (mA) | "
                      "twin `tuned` duty | weighted (mA) |\n|---|---|---|---|---|---|---|---|\n"))
@@ -663,8 +715,8 @@ TEST(ReportMdPower, DutyAndWeightedCurrentPerConfiguration) {
 }
 
 TEST(ReportMdPower, OnlyTheConfigurationsRun) {
-  json r = base();
-  r["power"] = {{"paper", power({4.4, 0, 0, 95.4, 0.2})}};
+  ExperimentResults r = base();
+  r.power = {{"paper", power({4.4, 0, 0, 95.4, 0.2})}};
   const std::string md = report(r);
   const std::string p = section(md, "## Table VIII");
   EXPECT_FALSE(has(p, "twin `tuned`"));
@@ -676,8 +728,8 @@ TEST(ReportMdPower, OnlyTheConfigurationsRun) {
 // ---- the tuning check
 
 TEST(ReportMdTune, SweepAndGainsTables) {
-  json r = base();
-  r["tune"] = tune_results(true);
+  ExperimentResults r = base();
+  r.tune = tune_results(true);
   const std::string t = section(report(r), "## Ziegler-Nichols");
   EXPECT_TRUE(has(t, "configuration `tuned`, base PWM 150, `set ki 0`, `set kd 0`, Kp raised over a geometric grid, 3 "
                      "robots per Kp on a 10 m straight started 1 cm off the line; the lateral error after the first 4 s"));
@@ -689,8 +741,8 @@ TEST(ReportMdTune, SweepAndGainsTables) {
 }
 
 TEST(ReportMdTune, WhatTheTwinFound) {
-  json r = base();
-  r["tune"] = tune_results(true);
+  ExperimentResults r = base();
+  r.tune = tune_results(true);
   std::string md = report(r);
   std::string t = section(md, "## Ziegler-Nichols");
   EXPECT_TRUE(has(t, "**What the twin found.** Below Kp = 19.0 the robot drifts"));
@@ -701,7 +753,7 @@ TEST(ReportMdTune, WhatTheTwinFound) {
             "- **Ziegler-Nichols on the twin**: the first sustained oscillation at Kp = 19.0 (T = 1.79 s), the loop's "
             "stability edge at Kp = 215.3 (T = 0.57 s); the paper: K_u = 8.5, T_u = 0.4 s.");
 
-  r["tune"] = tune_results(false);
+  r.tune = tune_results(false);
   md = report(r);
   t = section(md, "## Ziegler-Nichols");
   EXPECT_TRUE(has(t, "**What the twin found.** No Kp of the grid gave a sustained oscillation by the criterion above."));
@@ -712,36 +764,30 @@ TEST(ReportMdTune, WhatTheTwinFound) {
 }
 
 TEST(ReportMdTune, NoSweepNoSection) {
-  json r = base();
-  r["tune"] = tune_results(true);
-  r["tune"].erase("points");
+  ExperimentResults r = base();
+  r.tune = tune_results(true);
+  r.tune->points.clear();
   EXPECT_FALSE(has(report(r), "## Ziegler-Nichols"));
 }
 
 // ---- ablations and the differences table
 
-json ablation(const std::string& config, const std::string& protocol, const std::string& changes, json result,
-              json baseline) {
-  result["protocol"] = baseline["protocol"] = protocol;
-  return {{"config", config}, {"protocol", protocol}, {"changes", changes}, {"result", result}, {"baseline", baseline}};
+AblationResult result(const std::string& protocol, int trials, int a, int b, double x, double y) {
+  return lmsim::experiment::test::ablation_result(protocol, trials, a, b, x, y);
 }
 
-json ablations(double gap_cm) {
-  return json::array(
-      {ablation("tuned-paper-gains", "tracking", "Kp 4.8, Ki 22, Kd 0.18 (paper)",
-                {{"trials", 10}, {"completed", 0}, {"error_mean_cm", 2.844}, {"progress_m_mean", 1.04}},
-                {{"trials", 10}, {"completed", 10}, {"error_mean_cm", 0.548}, {"progress_m_mean", 18.1}}),
-       ablation("tuned-paper-avoid", "encounter", "the printed manoeuvre",
-                {{"trials", 50}, {"avoided", 0}, {"contact", 0}, {"stop_gap_cm_mean", gap_cm}},
-                {{"trials", 50}, {"avoided", 48}, {"contact", 1}, {"stop_gap_cm_mean", 11.57}}),
-       ablation("tuned-no-search-timeout", "lineloss-unrecoverable", "search spins forever (paper)",
-                {{"trials", 10}, {"gave_up", 0}, {"search_s_mean", 21.4}, {"search_mah_mean", 2.85}},
-                {{"trials", 10}, {"gave_up", 7}, {"search_s_mean", 15.2}, {"search_mah_mean", 1.93}})});
+std::vector<AblationRow> ablations(double gap_cm) {
+  return {{"tuned-paper-gains", "tracking", "Kp 4.8, Ki 22, Kd 0.18 (paper)", result("tracking", 10, 0, 0, 2.844, 1.04),
+           result("tracking", 10, 10, 0, 0.548, 18.1)},
+          {"tuned-paper-avoid", "encounter", "the printed manoeuvre", result("encounter", 50, 0, 0, gap_cm, 0),
+           result("encounter", 50, 48, 1, 11.57, 0)},
+          {"tuned-no-search-timeout", "lineloss-unrecoverable", "search spins forever (paper)",
+           result("lineloss-unrecoverable", 10, 0, 0, 21.4, 2.85), result("lineloss-unrecoverable", 10, 7, 0, 15.2, 1.93)}};
 }
 
 TEST(ReportMdAblation, OneRowPerAblationInItsProtocolsWords) {
-  json r = base();
-  r["ablation"] = ablations(11.9);
+  ExperimentResults r = base();
+  r.ablation = ablations(11.9);
   const std::string a = section(report(r), "## Ablations");
   EXPECT_TRUE(has(a, "and runs 10 robots - the same robots"));
   EXPECT_EQ(line(a, "| `tuned-paper-gains` |"),
@@ -756,23 +802,31 @@ TEST(ReportMdAblation, OneRowPerAblationInItsProtocolsWords) {
 }
 
 TEST(ReportMdAblation, NoStopGapIsADash) {
-  json r = base();
-  r["ablation"] = ablations(-1);  // analyze_ablation's value when no trial braked
+  ExperimentResults r = base();
+  r.ablation = ablations(-1);  // analyze_ablation's value when no trial braked
   const std::string a = section(report(r), "## Ablations");
   EXPECT_TRUE(has(a, "touched the box in 0 (default 1), braked - from it (default 11.6 cm) |")) << a;
 }
 
-json pictures(const std::map<std::string, std::string>& paper, const std::map<std::string, std::string>& tuned) {
-  return {{"paper/paper-track", {{"params", paper}}}, {"tuned/paper-track", {{"params", tuned}}}};
+// The traced runs of both presets (the table appears where they were drawn) and the dumps it lists.
+void dumps(ExperimentResults& r, const ParamDump& paper, const ParamDump& tuned) {
+  r.pictures = {{"paper/paper-track", Picture{}}, {"tuned/paper-track", Picture{}}};
+  ParamDump p = paper_dump(), t = tuned_dump();
+  for (const auto& [k, v] : paper) p[k] = v;
+  for (const auto& [k, v] : tuned) t[k] = v;
+  r.meta.firmware["paper"] = p;
+  r.meta.firmware["tuned"] = t;
 }
 
 TEST(ReportMdDifferences, OnlyConfiguredParametersThatDiffer) {
-  json r = base();
-  r["ablation"] = ablations(11.9);
-  r["pictures"] = pictures({{"kp", "4.800"}, {"samples", "1"}, {"base", "150"}, {"zeta", "1"}, {"white_l", "300"},
-                            {"black_r", "900"}, {"th_l", "600"}, {"only_paper", "1"}},
-                           {{"kp", "100.000"}, {"samples", "5"}, {"base", "150"}, {"zeta", "2"}, {"white_l", "310"},
-                            {"black_r", "880"}, {"th_l", "595"}});
+  ExperimentResults r = base();
+  r.ablation = ablations(11.9);
+  dumps(r,
+        {{"kp", "4.800"}, {"samples", "1"}, {"base", "150"}, {"zeta", "1"}, {"white_l", "300"}, {"black_r", "900"},
+         {"th_l", "600"}, {"only_paper", "1"}},
+        {{"kp", "100.000"}, {"samples", "5"}, {"base", "150"}, {"zeta", "2"}, {"white_l", "310"}, {"black_r", "880"},
+         {"th_l", "595"}});
+  r.meta.firmware["tuned"].erase("only_paper");
   const std::string c = section(report(r), "## Configurations compared");
   ASSERT_TRUE(has(c, "| parameter | paper | tuned | why | measured: the tuned default with this reverted, same robots |"));
   // A reason and, where its ablation ran, what reverting it measured.
@@ -780,25 +834,27 @@ TEST(ReportMdDifferences, OnlyConfiguredParametersThatDiffer) {
             "| `kp` | 4.800 | 100.000 | in PWM per unit error: 4.8 x 0.5 = 2.4 PWM is below the motors' ~17 PWM dead "
             "band | `tuned-paper-gains`: course at PWM 150: completed 0/10 (default 10/10), mean error 2.84 cm (default "
             "0.55), 1.0 m along the line on average (default 18.1) |");
-  EXPECT_TRUE(has(line(c, "| `samples` |"), "| `samples` | 1 | 5 | all five samples of the median"));
-  EXPECT_TRUE(has(line(c, "| `samples` |"), "erases a 70 ms glimpse of it | - |"));  // tuned-samples-1 did not run
+  EXPECT_TRUE(has(line(c, "| `samples` |"), "| `samples` | 1 | 5 | all 5 samples of the median"));
+  // the window, the lag and the shortest glimpse from the dumps' samples and tick_ms (5 x 50 ms)
+  EXPECT_TRUE(has(line(c, "| `samples` |"), "a 250 ms window that lags the line by 100 ms and erases a glimpse of it "
+                                            "shorter than 150 ms | - |"));  // tuned-samples-1 did not run
   EXPECT_EQ(line(c, "| `zeta` |"), "| `zeta` | 1 | 2 | (no reason recorded: add it to report_md_tables.cpp) | - |");
   // Equal values, the per-robot calibration and a parameter only one side has are not differences.
   for (const char* p : {"`base`", "`white_l`", "`black_r`", "`th_l`", "`only_paper`"}) EXPECT_FALSE(has(c, p)) << p;
 }
 
 TEST(ReportMdDifferences, NeedsBothParameterDumps) {
-  json r = base();
-  r["pictures"] = pictures({{"kp", "4.800"}}, {{"kp", "100.000"}});
-  r["pictures"].erase("tuned/paper-track");
+  ExperimentResults r = base();
+  dumps(r, {{"kp", "4.800"}}, {{"kp", "100.000"}});
+  r.pictures.erase("tuned/paper-track");
   EXPECT_FALSE(has(report(r), "Every parameter on which"));
 }
 
 // ---- the paper's own numbers
 
 TEST(ReportMdConsistency, ThePapersArithmetic) {
-  json r = base();
-  r["paper_checks"] = paper_consistency();
+  ExperimentResults r = base();
+  r.paper_checks = paper_consistency();
   const std::string c = section(report(r), "## What the paper's own numbers say");
   EXPECT_TRUE(has(c, "that gives [1.083, 1.277]. The on-off CI matches ([1.932, 2.228] vs the printed [1.94, 2.22])"));
   EXPECT_TRUE(has(c, "(pooled SD) is 2.05, not 2.34."));

@@ -6,18 +6,18 @@
 #include <limits>
 
 #include "sim/experiment/analysis.h"
+#include "results_fixtures.h"
 
 namespace {
 
-using nlohmann::json;
 using namespace lmsim::experiment;
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// A summary_json object with every field (analysis.h).
-json summary(int n, double mean, double sd, double lo, double hi) {
-  return {{"n", n}, {"mean", mean}, {"sd", sd}, {"min", lo}, {"max", hi}, {"ci95", {lo, hi}}};
+// A summary with every field, its CI [lo, hi] (as stats::summarize makes them).
+Summary summary(int n, double mean, double sd, double lo, double hi) {
+  return lmsim::experiment::test::summary(n, mean, sd, lo, hi, lo, hi);
 }
 
 struct FixedCase {
@@ -51,34 +51,30 @@ TEST(ReportMdDuration, SecondsThenMinutesAndSeconds) {
 }
 
 TEST(ReportMdInterval, BracketsAPairElseDash) {
-  EXPECT_EQ(md::interval(json::array({1.08, 1.28}), 2), "[1.08, 1.28]");
-  EXPECT_EQ(md::interval(json::array({-0.004, 2.5}), 1), "[0.0, 2.5]");
-  EXPECT_EQ(md::interval(json::array({-1.5, -0.25}), 2), "[-1.50, -0.25]");
-  EXPECT_EQ(md::interval(json(), 2), "-");
-  EXPECT_EQ(md::interval(json::array(), 2), "-");
-  EXPECT_EQ(md::interval(json::array({1, 2, 3}), 2), "-");
-  EXPECT_EQ(md::interval(json::object(), 2), "-");
+  EXPECT_EQ(md::interval(Interval{1.08, 1.28}, 2), "[1.08, 1.28]");
+  EXPECT_EQ(md::interval(Interval{-0.004, 2.5}, 1), "[0.0, 2.5]");
+  EXPECT_EQ(md::interval(-1.5, -0.25, 2), "[-1.50, -0.25]");
+  EXPECT_EQ(md::interval(kNan, 1, 2), "[-, 1.00]");  // a bound that is not a number
 }
 
 TEST(ReportMdCount, TheNOrZero) {
-  EXPECT_EQ(md::count(json{{"n", 7}}), 7);
-  EXPECT_EQ(md::count(json::object()), 0);
-  EXPECT_EQ(md::count(json()), 0);
-  EXPECT_EQ(md::count(json::array({1, 2})), 0);
+  EXPECT_EQ(md::count(summary(7, 1, 0, 1, 1)), 7);
+  EXPECT_EQ(md::count(Summary{}), 0);
 }
 
 TEST(ReportMdField, DashWhenNoSamplesOrNoValue) {
-  const json s = summary(3, 0.652, 0.091, 0.5, 0.8);
-  EXPECT_EQ(md::field(s, "sd"), "0.09");
-  EXPECT_EQ(md::field(s, "max", 1), "0.8");
-  EXPECT_EQ(md::field(s, "rmse"), "-");  // not in this summary
-  EXPECT_EQ(md::field(json{{"n", 2}, {"sd", nullptr}}, "sd"), "-");
-  EXPECT_EQ(md::field(json{{"n", 0}, {"mean", 1.0}}, "mean"), "-");  // n = 0 wins over a stray value
-  EXPECT_EQ(md::field(json(), "mean"), "-");
+  Summary s = summary(3, 0.652, 0.091, 0.5, 0.8);
+  EXPECT_EQ(md::field(s, &Summary::stddev), "0.09");
+  EXPECT_EQ(md::field(s, &Summary::max, 1), "0.8");
+  s.rmse_about_zero = kNan;  // what a JSON null reads as
+  EXPECT_EQ(md::field(s, &Summary::rmse_about_zero), "-");
+  Summary stray;  // n = 0 wins over a stray value
+  stray.mean = 1;
+  EXPECT_EQ(md::field(stray, &Summary::mean), "-");
 }
 
 TEST(ReportMdMean, MeanAloneWithSdAndWithCi) {
-  const json two = summary(2, 0.652, 0.091, 0.62, 0.68);
+  const Summary two = summary(2, 0.652, 0.091, 0.62, 0.68);
   EXPECT_EQ(md::mean(two), "0.65");
   EXPECT_EQ(md::mean(two, 0), "1");
   EXPECT_EQ(md::mean_sd(two), "0.65 +- 0.09");
@@ -88,26 +84,25 @@ TEST(ReportMdMean, MeanAloneWithSdAndWithCi) {
 }
 
 TEST(ReportMdMean, OneSampleHasNoSdNorCi) {
-  const json one = summary(1, 0.652, 0, 0.652, 0.652);
+  const Summary one = summary(1, 0.652, 0, 0.652, 0.652);
   EXPECT_EQ(md::mean(one), "0.65");
   EXPECT_EQ(md::mean_sd(one), "0.65");
   EXPECT_EQ(md::ci(one), "-");
 }
 
 TEST(ReportMdMean, NoSamplesIsADashEverywhere) {
-  const json none = summary_of({});  // {"n": 0}, what the analysis writes
+  const Summary none = lmsim::stats::summarize({});  // n = 0, what the analysis makes of no samples
   EXPECT_EQ(md::mean(none), "-");
   EXPECT_EQ(md::mean_sd(none), "-");
   EXPECT_EQ(md::ci(none), "-");
-  EXPECT_EQ(md::mean(json()), "-");
 }
 
 TEST(ReportMdMean, ReadsTheAnalysisSummaries) {
-  const json s = summary_of({0.6, 0.7});  // sd 0.0707, CI 0.65 +- 12.706 * 0.05
+  const Summary s = lmsim::stats::summarize({0.6, 0.7});  // sd 0.0707, CI 0.65 +- 12.706 * 0.05
   EXPECT_EQ(md::mean_sd(s), "0.65 +- 0.07");
   EXPECT_EQ(md::ci(s, 1), "[0.0, 1.3]");
-  EXPECT_EQ(md::field(s, "min"), "0.60");
-  EXPECT_EQ(md::field(s, "rmse", 3), "0.652");
+  EXPECT_EQ(md::field(s, &Summary::min), "0.60");
+  EXPECT_EQ(md::field(s, &Summary::rmse_about_zero, 3), "0.652");
 }
 
 TEST(ReportMdPValue, TinyScientificOrThreeDecimals) {

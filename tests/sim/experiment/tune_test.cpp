@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "core/ziegler_nichols.h"
+#include "sim/error.h"
 
 namespace {
 
 using namespace lmsim::experiment;
+
+// A parameter dump with gains unlike the shipped firmware's, to see which are quoted.
+ParamDump shipped() { return {{"kp", "120.000"}, {"ki", "12.500"}, {"kd", "7.000"}}; }
 
 TunePoint point(double kp, const std::string& verdict, double period_s = 0) {
   TunePoint p;
@@ -33,9 +37,15 @@ TEST(TuneFindUltimate, FirstSustainedAndTheEdge) {
 TEST(TuneFindUltimate, NothingSustained) {
   const TuneFinding f = find_ultimate({point(2, "lost the line"), point(4, "decaying")});
   EXPECT_FALSE(f.found);
-  const std::vector<GainSet> s = gain_sets(f);
+  const std::vector<GainSet> s = gain_sets(f, shipped());
   ASSERT_EQ(s.size(), 3u);  // the paper's two sets and the shipped gains
   EXPECT_EQ(s[0].name, "paper-zn");
+  // the shipped gains are what the firmware printed, not the host build's tuned_config()
+  EXPECT_EQ(s[2].name, "shipped");
+  EXPECT_DOUBLE_EQ(s[2].kp, 120);
+  EXPECT_DOUBLE_EQ(s[2].ki, 12.5);
+  EXPECT_DOUBLE_EQ(s[2].kd, 7);
+  EXPECT_THROW(gain_sets(f, {}), lmsim::SimError);
 }
 
 TEST(TuneGainSets, ClassicZieglerNicholsFromTheFinding) {
@@ -45,7 +55,7 @@ TEST(TuneGainSets, ClassicZieglerNicholsFromTheFinding) {
   f.tu_first_s = 0.4;
   f.ku_edge = 8.5;
   f.tu_edge_s = 0.4;
-  const std::vector<GainSet> s = gain_sets(f);
+  const std::vector<GainSet> s = gain_sets(f, shipped());
   ASSERT_EQ(s[0].name, "zn-first");
   EXPECT_DOUBLE_EQ(s[0].kp, 5.1);
   EXPECT_DOUBLE_EQ(s[0].ki, 25.5);

@@ -6,16 +6,17 @@
 //
 //   return lmsim::experiment::finish_session(results, "docs/results", false);  // exit status
 #pragma once
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include "sim/experiment/results.h"
 
 namespace lmsim::experiment {
 
 // Writes the files; returns the report's path. Throws SimError if DIR cannot be written.
-std::string write_results(const std::string& dir, const nlohmann::json& results);
+std::string write_results(const std::string& dir, const ExperimentResults& results);
 
 // Prints, writes, and returns the exit status: 0, or 1 if some trial could not run.
-int finish_session(const nlohmann::json& results, const std::string& out_dir, bool json);
+int finish_session(const ExperimentResults& results, const std::string& out_dir, bool json);
 
 // This process's command line, as typed (from /proc/self/cmdline), for the report.
 std::string own_command_line();

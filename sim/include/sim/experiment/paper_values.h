@@ -12,14 +12,21 @@ struct TrackingRow {
   double mean_cm, sd_cm, min_cm, max_cm, ci_low_cm, ci_high_cm;
 };
 // Table IV, base PWM 150, n = 50 per condition.
+inline constexpr int kTrackingPwm = 150;
 inline constexpr TrackingRow kOnOff{"on-off", 2.08, 0.52, 1.2, 3.5, 1.94, 2.22};
 inline constexpr TrackingRow kPid{"PID", 1.18, 0.34, 0.6, 2.2, 1.06, 1.30};
 inline constexpr int kTrackingN = 50;
 inline constexpr double kImprovementMeanPct = 43.3, kImprovementSdPct = 34.6;
 inline constexpr double kCohensD = 2.34;
 inline constexpr int kDf = 98;
-// The Fig.: a 10 s run with two 90 degree curves.
+inline constexpr double kPOneTailedBelow = 0.001;  // printed "p < 0.001"
+// The Fig.: a 10 s run with two 90 degree curves, 11 points 1 s apart; the
+// PID stays within 0.6 cm, on-off swings +-2.5 cm.
+inline constexpr double kFigDurationS = 10, kFigCurveDeg = 90;
+inline constexpr int kFigCurves = 2, kFigPoints = 11;
+inline constexpr double kFigPointSpacingS = 1;
 inline constexpr double kFigRmsePidCm = 0.32, kFigRmseOnOffCm = 1.84;
+inline constexpr double kFigPidWithinCm = 0.6, kFigOnOffSwingCm = 2.5;
 
 struct SpeedRow {
   int pwm;
@@ -67,6 +74,8 @@ inline constexpr std::array<PowerRow, 5> kPower{{{"Following (straight)", 380, 1
                                                  {"Search/rotation", 480, 2.40, 5, 24},
                                                  {"Idle", 85, 0.425, 2, 1.7}}};
 inline constexpr double kWeightedMa = 412, kRuntimeH = 5.2, kBatteryMah = 2200;
+inline constexpr double kPackV = 7.4;  // the motors' battery pack
+inline constexpr int kEnduranceH = 72;  // the operation the paper reports
 
 // Ziegler-Nichols (section "PID Controller Design and Tuning").
 inline constexpr double kKu = 8.5, kTuS = 0.4;

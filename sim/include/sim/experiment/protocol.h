@@ -23,9 +23,11 @@
 #pragma once
 #include <stdint.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "sim/experiment/results_firmware.h"
 #include "sim/experiment/trial.h"
 
 namespace lmsim::experiment {
@@ -77,9 +79,12 @@ Plan plan_experiment(const std::string& experiment, const Protocol& p, const std
 struct Ablation {
   std::string config;    // file stem in sim/configs
   std::string protocol;  // "tracking", "encounter", "lineloss-unrecoverable"
-  std::string changes;   // what differs from the tuned default, in words
+  // What differs from the tuned default, in words; a setting it names is
+  // quoted from the parameter dumps of this configuration and of `tuned`.
+  std::function<std::string(const ParamDump& self, const ParamDump& tuned)> changes;
 };
 const std::vector<Ablation>& ablations();
+
 
 // The seed of trial i.
 uint32_t trial_seed(uint32_t base_seed, size_t i);

@@ -6,13 +6,14 @@
 //
 //   std::string md = lmsim::experiment::results_markdown(results, "results", true);
 #pragma once
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include "sim/experiment/results.h"
 
 namespace lmsim::experiment {
 
 // figure_dir: the figures' directory relative to the report; with_figures
 // false (matplotlib missing) leaves the picture links out.
-std::string results_markdown(const nlohmann::json& results, const std::string& figure_dir, bool with_figures);
+std::string results_markdown(const ExperimentResults& results, const std::string& figure_dir, bool with_figures);
 
 }  // namespace lmsim::experiment

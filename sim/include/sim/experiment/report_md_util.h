@@ -3,11 +3,13 @@
 //
 //   md::Doc d("results", true);
 //   d << "mean " << md::fixed(0.652, 2) << " cm\n";      // "mean 0.65 cm"
+//   d << md::mean_sd(r.tracking.at("tuned").pid.error_cm);  // "0.55 +- 0.09"
 //   d.figure("error_time.png", "error over time");
 #pragma once
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+
+#include "sim/experiment/results.h"
 
 namespace lmsim::experiment::md {
 
@@ -30,26 +32,33 @@ class Doc {
 };
 
 std::string fixed(double v, int decimals);
+std::string num(double v);                               // as short as it reads: "0.4", "25", "0.255"
 std::string duration(double seconds);                    // "7 min 12 s"
-std::string interval(const nlohmann::json& pair, int decimals);  // "[1.08, 1.28]"
-// From a summary_json object: "0.65", "0.65 +- 0.09", "[0.62, 0.68]"; "-" when n = 0.
-std::string mean(const nlohmann::json& s, int decimals = 2);
-std::string mean_sd(const nlohmann::json& s, int decimals = 2);
-std::string ci(const nlohmann::json& s, int decimals = 2);
-std::string field(const nlohmann::json& s, const char* key, int decimals = 2);
-int count(const nlohmann::json& s);  // its n, 0 when absent
-std::string p_value(double p);       // "< 1e-10", "0.003"
+std::string interval(const Interval& pair, int decimals);  // "[1.08, 1.28]"
+std::string interval(double lo, double hi, int decimals);
+std::string pct(double v, int decimals = 0);             // "12 %"
+// From a summary: "0.65", "0.65 +- 0.09", "[0.62, 0.68]"; "-" when n = 0.
+std::string mean(const Summary& s, int decimals = 2);
+std::string mean_sd(const Summary& s, int decimals = 2);
+std::string ci(const Summary& s, int decimals = 2);
+std::string field(const Summary& s, double Summary::*member, int decimals = 2);  // field(s, &Summary::stddev)
+int count(const Summary& s);      // its n
+std::string p_value(double p);    // "< 1e-10", "0.003"
+
+// A configuration's parameter dump as the firmware printed it (meta.firmware);
+// throws SimError when the run recorded none for it.
+const ParamDump& firmware(const ExperimentResults& r, const std::string& config);
 
 // report_md_tables.cpp
-void summary(Doc& d, const nlohmann::json& r);
-void differences_table(Doc& d, const nlohmann::json& r);
-void tracking_section(Doc& d, const nlohmann::json& r);
-void speed_section(Doc& d, const nlohmann::json& r);
-void obstacle_section(Doc& d, const nlohmann::json& r);
-void fsm_section(Doc& d, const nlohmann::json& r);
-void power_section(Doc& d, const nlohmann::json& r);
-void tune_section(Doc& d, const nlohmann::json& r);
-void ablation_section(Doc& d, const nlohmann::json& r);
-void closing(Doc& d, const nlohmann::json& r);
+void summary(Doc& d, const ExperimentResults& r);
+void differences_table(Doc& d, const ExperimentResults& r);
+void tracking_section(Doc& d, const ExperimentResults& r);
+void speed_section(Doc& d, const ExperimentResults& r);
+void obstacle_section(Doc& d, const ExperimentResults& r);
+void fsm_section(Doc& d, const ExperimentResults& r);
+void power_section(Doc& d, const ExperimentResults& r);
+void tune_section(Doc& d, const ExperimentResults& r);
+void ablation_section(Doc& d, const ExperimentResults& r);
+void closing(Doc& d, const ExperimentResults& r);
 
 }  // namespace lmsim::experiment::md

@@ -1,18 +1,20 @@
 // One `lmsim experiment` or `lmsim tune` invocation from options to the
 // results object: plan the trials, run them in parallel (the tune sweep in
 // the same pass as the rest), derive and verify the ZN gains, analyse, and
-// stamp the run (command, seeds, firmware, wall time).
+// stamp the run (command, seeds, firmware and the parameters it printed under
+// each configuration, wall time).
 //
 //   SessionOptions o;
 //   o.experiment = "all"; o.quick = true; o.elf = elf; o.jobs = 2;
-//   nlohmann::json results = run_session(o);
-//   results["meta"]["wall_time_s"], results["tracking"]["tuned"]["pid"] ...
+//   ExperimentResults results = run_session(o);
+//   results.meta.wall_time_s, results.tracking.at("tuned").pid ...
 #pragma once
 #include <stdint.h>
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "sim/experiment/results.h"
 
 namespace lmsim::experiment {
 
@@ -29,7 +31,7 @@ struct SessionOptions {
   std::string command_line;
 };
 
-nlohmann::json run_session(const SessionOptions& o);
+ExperimentResults run_session(const SessionOptions& o);
 
 // A short fingerprint of a file (size and FNV-1a 64 of its bytes), to say which firmware ran.
 std::string file_fingerprint(const std::string& path);

@@ -16,13 +16,13 @@
 //   o.elf = elf;
 //   Plan sweep = tune_sweep_plan(o);
 //   TuneFinding f = find_ultimate(tune_points(sweep, run_plan(sweep, ro)));
-//   Plan verify = tune_verify_plan(o, gain_sets(f));
+//   Plan verify = tune_verify_plan(o, gain_sets(f, firmware_param_dump(elf, "tuned")));
 #pragma once
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "sim/experiment/protocol.h"
+#include "sim/experiment/results.h"
 #include "sim/experiment/runner.h"
 
 namespace lmsim::experiment {
@@ -40,13 +40,6 @@ struct TuneOptions {
   uint32_t base_seed = 1;
 };
 TuneOptions default_tune_options(bool quick);
-
-struct TunePoint {
-  double kp = 0;
-  int seeds = 0, on_line = 0;  // robots that stayed on the line to the end
-  std::string verdict;         // "sustained", "decaying", ..., or "lost the line"
-  double period_s = 0, amplitude_cm = 0, error_mean_cm = 0;  // means over the robots on the line
-};
 
 struct TuneFinding {
   std::vector<TunePoint> points;
@@ -66,10 +59,12 @@ struct GainSet {
 Plan tune_sweep_plan(const TuneOptions& o);
 std::vector<TunePoint> tune_points(const Plan& sweep, const Results& res);
 TuneFinding find_ultimate(const std::vector<TunePoint>& points);
-// ZN from the finding, the paper's two sets, and the shipped gains.
-std::vector<GainSet> gain_sets(const TuneFinding& f);
+// ZN from the finding, the paper's two sets, and the shipped gains: those
+// the firmware under test printed in its `tuned` parameter dump.
+std::vector<GainSet> gain_sets(const TuneFinding& f, const ParamDump& shipped);
 Plan tune_verify_plan(const TuneOptions& o, const std::vector<GainSet>& sets);
-nlohmann::json tune_json(const TuneOptions& o, const TuneFinding& f, const std::vector<GainSet>& sets,
-                         const Plan& verify, const Results& res);
+// The results' tune section (TunePoint is in results.h).
+Tune tune_result(const TuneOptions& o, const TuneFinding& f, const std::vector<GainSet>& sets, const Plan& verify,
+                 const Results& res);
 
 }  // namespace lmsim::experiment
