@@ -218,9 +218,9 @@ Changes words(const std::string& text) {
   return [text](const ParamDump&, const ParamDump&) { return text; };
 }
 
-// "Kp 4.8, Ki 22, Kd 0.18"
+// "100, 10, 10": Kp, Ki, Kd
 std::string gains(const ParamDump& d) {
-  return "Kp " + param_value(d, "kp") + ", Ki " + param_value(d, "ki") + ", Kd " + param_value(d, "kd");
+  return param_value(d, "kp") + ", " + param_value(d, "ki") + ", " + param_value(d, "kd");
 }
 
 }  // namespace
@@ -242,7 +242,11 @@ const std::vector<Ablation>& ablations() {
          return param_text(a, "line_mode") + " sensors (paper) instead of " + param_text(t, "line_mode");
        }},
       {"tuned-steer-away", "tracking", words("the printed sign (paper)")},
-      {"tuned-paper-gains", "tracking", [](D a, D t) { return gains(a) + " (paper) instead of " + gains(t); }},
+      {"tuned-paper-gains", "tracking",
+       [](D a, D t) {
+         return "Kp " + param_value(a, "kp") + ", Ki " + param_value(a, "ki") + ", Kd " + param_value(a, "kd") +
+                " (paper) instead of " + gains(t);
+       }},
       {"tuned-no-cond-int", "tracking", words("no conditional integration (paper)")},
       {"tuned-no-turn-slow", "tracking", words("no turn slow-down (paper)")},
       {"tuned-obstacle-200", "encounter",
@@ -254,8 +258,8 @@ const std::vector<Ablation>& ablations() {
        [](D a, D) { return "the printed manoeuvre: forward " + param_s(a, "forward_ms") + ", no turn back, no pass"; }},
       {"tuned-paper-spiral", "encounter",
        [](D a, D t) {
-         return "recovery spiral " + param_cm(a, "spiral0_mm") + " -> " + param_cm(a, "spiral_mm") +
-                " (paper) instead of " + param_cm(t, "spiral0_mm") + " -> " + param_cm(t, "spiral_mm");
+         return "recovery spiral " + param_cm_range(a, "spiral0_mm", "spiral_mm") + " (paper) instead of " +
+                param_cm_range(t, "spiral0_mm", "spiral_mm");
        }},
       {"tuned-paper-fsm", "encounter", words("every obstacle/avoid/recover/search value as printed")},
       {"tuned-no-search-timeout", "lineloss-unrecoverable", words("search spins forever (paper)")},

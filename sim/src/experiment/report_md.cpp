@@ -102,14 +102,14 @@ void definitions(Doc& d, const ExperimentResults& r) {
 
 // "stop 1 s, reverse 0.5 s, ...": the printed settings as the `paper` preset of the firmware under test has them.
 std::string printed_algorithm(const ParamDump& p) {
-  const std::string samples = param_number(p, "samples") == 1 ? "one" : param_value(p, "samples");
+  const std::string samples = words(param_number(p, "samples"));
   return "Kp " + param_value(p, "kp") + " / Ki " + param_value(p, "ki") + " / Kd " + param_value(p, "kd") + ", T_s = " +
          param_value(p, "tick_ms") + " ms, " + samples + " ADC sample per tick into the 5-sample median, SEARCH after "
          "more than " + param_value(p, "lost") + " samples with both sensors white, a " + param_cm(p, "obstacle_mm") +
          " obstacle threshold with " + param_value(p, "detect") + " + " + param_value(p, "confirm") +
          " samples, the printed avoidance (stop " + param_s(p, "stop_ms") + ", reverse " + param_s(p, "reverse_ms") +
-         ", turn left " + param_s(p, "turn_ms") + ", forward " + param_s(p, "forward_ms") + "), a " +
-         param_cm(p, "spiral0_mm") + " -> " + param_cm(p, "spiral_mm") + " recovery spiral for " +
+         ", turn left " + param_s(p, "turn_ms") + ", forward " + phase_cm(p, "forward_ms") + "), a " +
+         param_cm_range(p, "spiral0_mm", "spiral_mm") + " recovery spiral for " +
          param_s(p, "recover_ms") + ", and " +
          (param_number(p, "search_ms") == 0 ? std::string("a search that spins forever")
                                             : "a search that gives up after " + param_s(p, "search_ms"));
@@ -155,8 +155,8 @@ void consistency(Doc& d, const ExperimentResults& r) {
     << " encounters is not a whole number of encounters either, so detection must be counted per ping (or something "
        "else the paper does not say).\n";
   d << "- **Table VI's response time** of " << fixed(kObstacle.front().response_ms, 0) << "-"
-    << fixed(kObstacle.back().response_ms, 0) << " ms cannot be a reaction of the printed state machine: " << num(detect)
-    << " samples to DETECT and " << num(confirm) << " more to AVOID at " << num(1000 / tick_ms) << " Hz are "
+    << fixed(kObstacle.back().response_ms, 0) << " ms cannot be a reaction of the printed state machine: "
+    << words(detect) << " samples to DETECT and " << words(confirm) << " more to AVOID at " << num(1000 / tick_ms) << " Hz are "
     << num(detect + confirm - 1) << " sample periods = " << num((detect + confirm - 1) * tick_ms)
     << " ms after the first near sample, before the motors get any command. The twin measures that floor below.\n";
   d << "- **Table VII's CIs** follow from its means and SDs with n = " << kFsm[0].trials << " (e.g. detect to avoid "

@@ -35,13 +35,6 @@ const BenchRow* row_with_distance(const std::vector<BenchRow>& rows, double dist
   return row_with(rows, &BenchRow::distance_cm, distance_cm);
 }
 
-// The paper's Table V speed at a base PWM (NaN when it has no such row).
-double paper_speed_m_s(double pwm) {
-  for (const auto& row : paper::kSpeed)
-    if (row.pwm == pwm) return row.speed_m_s;
-  return NAN;
-}
-
 // The configurations a section has, "paper" and "tuned" first.
 template <class T>
 std::vector<std::string> configs_of(const std::map<std::string, T>& section) {
@@ -102,8 +95,8 @@ const std::vector<Difference>& differences() {
       {"samples",
        [](D p, D t) {
          const double tick = ms(t, "tick_ms"), n = param_number(t, "samples");
-         return "all " + param_value(t, "samples") + " samples of the median are taken within the tick: the paper's " +
-                param_value(p, "samples") + " sample per tick makes the " + num(n) + "-sample median a " +
+         return "all " + words(n) + " samples of the median are taken within the tick: the paper's " +
+                words(param_number(p, "samples")) + " sample per tick makes the " + num(n) + "-sample median a " +
                 num(n * tick) + " ms window that lags the line by " + num((n - 1) / 2 * tick) +
                 " ms and erases a glimpse of it shorter than " + num((n + 1) / 2 * tick) + " ms";
        },
@@ -163,10 +156,8 @@ const std::vector<Difference>& differences() {
        "tuned-no-forgive"},
       {"forward_ms",
        [](D p, D t) {
-         auto cm = [](D d) {
-           return fixed(ms(d, "forward_ms") / 1000 * paper_speed_m_s(param_number(d, "avoid_pwm")) * 100, 0) + " cm";
-         };
-         return "forward " + cm(t) + ", not " + cm(p) + ": the 15 cm chassis must clear a 10 cm box";
+         return "forward " + phase_cm(t, "forward_ms") + ", not " + phase_cm(p, "forward_ms") +
+                ": the 15 cm chassis must clear a 10 cm box";
        },
        "tuned-paper-avoid"},
       {"return_ms", [](D, D) { return std::string("turn back parallel to the line (the paper turns only once)"); },
@@ -339,7 +330,7 @@ void tuned_tracking_paragraph(Doc& d, const Tracking& v, const ParamDump& tuned)
     d << "On-off is not worse than PID here (" << mean(v.onoff.error_cm) << " vs " << mean(v.pid.error_cm) << " cm). ";
   d << "The twin's on-off is a far better baseline than the paper's (" << mean(v.onoff.error_cm) << " cm against "
     << fixed(kOnOff.mean_cm, 2)
-    << " cm): it is fed by the same calibrated, entry-aware line estimator, all " << param_value(tuned, "samples")
+    << " cm): it is fed by the same calibrated, entry-aware line estimator, all " << words(param_number(tuned, "samples"))
     << " samples per tick and the same turn slow-down, so only the control law differs, and a +-"
     << param_value(tuned, "onoff_pwm")
     << " PWM turn is a well-matched relay for a 2 cm line under 3 cm sensor spacing. The paper does not describe its "
@@ -398,7 +389,7 @@ void figure_part(Doc& d, const ExperimentResults& r) {
     const double tp = tuned->pid.error_cm.mean, to = tuned->onoff.error_cm.mean;
     d << "Both controllers zig-zag across the dead zone between the sensors (a centred 2 cm line leaves 0.5 cm of "
          "white under each, where neither sensor sees it), which the signed RMSE counts in full, and "
-      << num(kFigDurationS) << " seconds hold only " << (kFigCurves == 2 ? "two" : "a few")
+      << words(kFigDurationS) << " seconds hold only " << (kFigCurves == 2 ? "two" : "a few")
       << " curves. Over the whole course the PID's mean error is " << (tp < to ? "lower" : "not lower") << " ("
       << fixed(tp, 2) << " vs " << fixed(to, 2) << " cm, Table IV). ";
   }
@@ -538,11 +529,6 @@ void speed_section(Doc& d, const ExperimentResults& r) {
 
 namespace {
 
-// How far a phase of `ms_name` at the avoidance PWM carries the robot, at the paper's speed for that PWM.
-std::string phase_cm(const ParamDump& d, const char* ms_name) {
-  return fixed(param_number(d, ms_name) / 1000 * paper_speed_m_s(param_number(d, "avoid_pwm")) * 100, 0) + " cm";
-}
-
 // The echo's round trip to d cm at the dump's temperature, in ms.
 double echo_ms(const ParamDump& d, double distance_cm) {
   const double sound_m_s = 331.3 + 0.606 * param_number(d, "temp_c");
@@ -578,7 +564,7 @@ void obstacle_discussion(Doc& d, const ExperimentResults& r) {
        "tell](#what-the-twin-cannot-tell). The state machine, though, only *recognises* a box nearer than its threshold"
     << (ignored.empty() ? std::string() : ": at " + ignored + " cm no configuration enters DETECT, by design,")
     << " and at " << paper_cm << " the paper's threshold (\"below " << paper_cm
-    << "\") is a coin toss, since the readings scatter around it by the sonar's noise. So the paper's "
+    << "\") is a coin toss, since the readings scatter around " << paper_cm << " by the sonar's noise. So the paper's "
     << fixed(kObstacle.back().detection_pct, 1) << " % at " << kObstacle.back().distance_cm
     << " cm must be a sensor-level rate like the twin's first column; a robot running the printed state machine "
        "ignores a box at "
@@ -684,8 +670,8 @@ void fsm_paragraphs(Doc& d, const ExperimentResults& r) {
       << pct(pf->encounters_with_contact_pct) << ", and got past it and back on the line in "
       << pct(pf->reacquisition.success_pct) << ". Reverse " << param_s(m, "reverse_ms") << ", turn left 90 deg, forward "
       << phase_cm(m, "forward_ms") << " puts the robot's centre about " << phase_cm(m, "forward_ms")
-      << " left of the line with the box still beside it; the " << param_cm(m, "spiral0_mm") << " -> "
-      << param_cm(m, "spiral_mm") << " spiral to the right then curls back toward the line next to or onto the box. "
+      << " left of the line with the box still beside it; the " << param_cm_range(m, "spiral0_mm", "spiral_mm")
+      << " spiral to the right then curls back toward the line next to or onto the box. "
       << "Its avoid completion (" << mean(pf->avoid_completion.s) << " s) matches the sum of the printed phases ("
       << num(phases_ms / 1000) << " s) and the paper's " << num(kFsm[1].mean_s)
       << " s, but what follows does not succeed the way Table VII says (" << num(kFsm[2].success_pct) << " %).\n\n";

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "sim/error.h"
+#include "sim/experiment/paper_values.h"
 
 namespace lmsim::experiment::md {
 
@@ -28,6 +29,12 @@ std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%g", v);
   return b;
+}
+
+std::string words(double v) {
+  static const char* const names[] = {"zero", "one", "two", "three", "four", "five",
+                                      "six",  "seven", "eight", "nine", "ten"};
+  return v >= 0 && v <= 10 && v == std::floor(v) ? names[static_cast<int>(v)] : num(v);
 }
 
 std::string duration(double s) {
@@ -62,6 +69,16 @@ std::string mean_sd(const Summary& s, int decimals) {
 std::string ci(const Summary& s, int decimals) {
   if (s.n < 2) return "-";
   return interval(s.ci95_low, s.ci95_high, decimals);
+}
+
+double paper_speed_m_s(double pwm) {
+  for (const auto& row : paper::kSpeed)
+    if (row.pwm == pwm) return row.speed_m_s;
+  return NAN;
+}
+
+std::string phase_cm(const ParamDump& d, const char* ms_name) {
+  return fixed(param_number(d, ms_name) / 1000 * paper_speed_m_s(param_number(d, "avoid_pwm")) * 100, 0) + " cm";
 }
 
 const ParamDump& firmware(const ExperimentResults& r, const std::string& config) {

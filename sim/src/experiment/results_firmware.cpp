@@ -49,6 +49,9 @@ double param_number(const ParamDump& d, const std::string& name) {
 
 std::string param_value(const ParamDump& d, const std::string& name) { return shortest(param_number(d, name)); }
 std::string param_cm(const ParamDump& d, const std::string& name) { return shortest(param_number(d, name) / 10) + " cm"; }
+std::string param_cm_range(const ParamDump& d, const std::string& from, const std::string& to) {
+  return shortest(param_number(d, from) / 10) + " -> " + param_cm(d, to);
+}
 std::string param_s(const ParamDump& d, const std::string& name) { return shortest(param_number(d, name) / 1000) + " s"; }
 
 }  // namespace lmsim::experiment

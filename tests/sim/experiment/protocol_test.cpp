@@ -122,10 +122,10 @@ TEST(ExperimentProtocol, AblationsQuoteTheFirmwaresSettings) {
   const std::map<std::string, std::string> want = {
       {"tuned-samples-1", "samples 1 (paper) instead of 5"},
       {"tuned-binary", "binary sensors (paper) instead of weighted"},
-      {"tuned-paper-gains", "Kp 4.8, Ki 22, Kd 0.18 (paper) instead of Kp 100, Ki 10, Kd 10"},
+      {"tuned-paper-gains", "Kp 4.8, Ki 22, Kd 0.18 (paper) instead of 100, 10, 10"},
       {"tuned-obstacle-200", "obstacle threshold 20 cm (paper) instead of 30 cm"},
       {"tuned-paper-avoid", "the printed manoeuvre: forward 0.4 s, no turn back, no pass"},
-      {"tuned-paper-spiral", "recovery spiral 5 cm -> 30 cm (paper) instead of 70 cm -> 120 cm"},
+      {"tuned-paper-spiral", "recovery spiral 5 -> 30 cm (paper) instead of 70 -> 120 cm"},
       {"paper-steer-median", "paper + sign + 1 samples per tick"},  // the dump given as the ablation's own
       {"tuned-steer-away", "the printed sign (paper)"},
   };

@@ -834,7 +834,7 @@ TEST(ReportMdDifferences, OnlyConfiguredParametersThatDiffer) {
             "| `kp` | 4.800 | 100.000 | in PWM per unit error: 4.8 x 0.5 = 2.4 PWM is below the motors' ~17 PWM dead "
             "band | `tuned-paper-gains`: course at PWM 150: completed 0/10 (default 10/10), mean error 2.84 cm (default "
             "0.55), 1.0 m along the line on average (default 18.1) |");
-  EXPECT_TRUE(has(line(c, "| `samples` |"), "| `samples` | 1 | 5 | all 5 samples of the median"));
+  EXPECT_TRUE(has(line(c, "| `samples` |"), "| `samples` | 1 | 5 | all five samples of the median"));
   // the window, the lag and the shortest glimpse from the dumps' samples and tick_ms (5 x 50 ms)
   EXPECT_TRUE(has(line(c, "| `samples` |"), "a 250 ms window that lags the line by 100 ms and erases a glimpse of it "
                                             "shorter than 150 ms | - |"));  // tuned-samples-1 did not run

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/error.h"
 #include "sim/experiment/analysis.h"
 #include "results_fixtures.h"
 
@@ -113,6 +114,33 @@ TEST(ReportMdPValue, TinyScientificOrThreeDecimals) {
   for (const auto& [p, text] : cases) EXPECT_EQ(md::p_value(p), text) << p;
   EXPECT_EQ(md::p_value(kNan), "-");
   EXPECT_EQ(md::p_value(kInf), "-");
+}
+
+TEST(ReportMdNumbers, ShortestWordsAndPercent) {
+  EXPECT_EQ(md::num(0.4), "0.4");
+  EXPECT_EQ(md::num(25), "25");
+  EXPECT_EQ(md::num(0.255), "0.255");
+  EXPECT_EQ(md::words(5), "five");
+  EXPECT_EQ(md::words(10), "ten");
+  EXPECT_EQ(md::words(12), "12");
+  EXPECT_EQ(md::words(2.5), "2.5");
+  EXPECT_EQ(md::pct(12.34, 1), "12.3 %");
+}
+
+// The avoidance's forward phase as a distance: forward_ms at the paper's speed for avoid_pwm.
+TEST(ReportMdFirmware, PhaseDistanceAndMissingDumps) {
+  const ParamDump d = {{"forward_ms", "400"}, {"avoid_pwm", "100"}};  // 0.4 s at 0.25 m/s (Table V, PWM 100)
+  EXPECT_EQ(md::phase_cm(d, "forward_ms"), "10 cm");
+  EXPECT_TRUE(std::isnan(md::paper_speed_m_s(110)));
+  ExperimentResults r;
+  r.meta.firmware["tuned"] = d;
+  EXPECT_EQ(&md::firmware(r, "tuned"), &r.meta.firmware.at("tuned"));
+  try {
+    md::firmware(r, "paper");
+    ADD_FAILURE() << "no dump, no error";
+  } catch (const lmsim::SimError& e) {
+    EXPECT_NE(std::string(e.what()).find("'paper' (meta.firmware)"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ReportMdDoc, StreamsAndLinksFiguresOnlyWhenDrawn) {

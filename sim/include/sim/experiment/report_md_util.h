@@ -33,6 +33,7 @@ class Doc {
 
 std::string fixed(double v, int decimals);
 std::string num(double v);                               // as short as it reads: "0.4", "25", "0.255"
+std::string words(double v);                             // a whole number up to ten in words: "five", else num(v)
 std::string duration(double seconds);                    // "7 min 12 s"
 std::string interval(const Interval& pair, int decimals);  // "[1.08, 1.28]"
 std::string interval(double lo, double hi, int decimals);
@@ -48,6 +49,10 @@ std::string p_value(double p);    // "< 1e-10", "0.003"
 // A configuration's parameter dump as the firmware printed it (meta.firmware);
 // throws SimError when the run recorded none for it.
 const ParamDump& firmware(const ExperimentResults& r, const std::string& config);
+// The paper's Table V speed at a base PWM (NaN when it has no such row).
+double paper_speed_m_s(double pwm);
+// How far a phase of `ms_name` at the dump's avoidance PWM carries the robot at that speed: "10 cm".
+std::string phase_cm(const ParamDump& d, const char* ms_name);
 
 // report_md_tables.cpp
 void summary(Doc& d, const ExperimentResults& r);

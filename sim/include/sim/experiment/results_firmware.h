@@ -24,5 +24,7 @@ double param_number(const ParamDump& d, const std::string& name);
 std::string param_value(const ParamDump& d, const std::string& name);  // the number, shortest: "100.000" -> "100"
 std::string param_cm(const ParamDump& d, const std::string& name);     // a _mm setting: "300" -> "30 cm"
 std::string param_s(const ParamDump& d, const std::string& name);      // a _ms setting: "400" -> "0.4 s"
+// Two _mm settings as a range: "5 -> 30 cm".
+std::string param_cm_range(const ParamDump& d, const std::string& from, const std::string& to);
 
 }  // namespace lmsim::experiment
