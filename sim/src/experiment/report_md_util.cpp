@@ -51,6 +51,9 @@ std::string interval(const Interval& p, int decimals) { return interval(p[0], p[
 
 std::string pct(double v, int decimals) { return fixed(v, decimals) + " %"; }
 
+std::string frac(const CourseGroup& g) { return frac(g.completed, g.trials); }
+std::string frac(int k, int n) { return std::to_string(k) + "/" + std::to_string(n); }
+
 int count(const Summary& s) { return static_cast<int>(s.n); }
 
 std::string field(const Summary& s, double Summary::*member, int decimals) {

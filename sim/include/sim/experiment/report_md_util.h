@@ -6,8 +6,10 @@
 //   d << md::mean_sd(r.tracking.at("tuned").pid.error_cm);  // "0.55 +- 0.09"
 //   d.figure("error_time.png", "error over time");
 #pragma once
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "sim/experiment/results.h"
 
@@ -54,16 +56,56 @@ double paper_speed_m_s(double pwm);
 // How far a phase of `ms_name` at the dump's avoidance PWM carries the robot at that speed: "10 cm".
 std::string phase_cm(const ParamDump& d, const char* ms_name);
 
-// report_md_tables.cpp
+std::string frac(const CourseGroup& g);  // "49/50": completed of the trials
+std::string frac(int k, int n);
+
+// The twin's row whose `key` is `value` (rows are matched to the paper's by value, not position), or null.
+template <class Row, class Key>
+const Row* row_with(const std::vector<Row>& rows, Key Row::*key, double value) {
+  for (const Row& r : rows)
+    if (r.*key == value) return &r;
+  return nullptr;
+}
+
+// The configurations a section has, "paper" and "tuned" first.
+template <class T>
+std::vector<std::string> configs_of(const std::map<std::string, T>& section) {
+  std::vector<std::string> out;
+  for (const char* c : {"paper", "tuned"})
+    if (section.count(c)) out.push_back(c);
+  for (const auto& [name, v] : section)
+    if (name != "paper" && name != "tuned") out.push_back(name);
+  return out;
+}
+
+// A configuration's entry of a section, or null when it did not run.
+template <class T>
+const T* find(const std::map<std::string, T>& section, const std::string& config) {
+  const auto it = section.find(config);
+  return it == section.end() ? nullptr : &it->second;
+}
+
+// "a / b / c" of one column of a paper table.
+template <class Rows, class Get>
+std::string paper_list(const Rows& rows, Get get, int decimals) {
+  std::string out;
+  for (const auto& row : rows) out += (out.empty() ? "" : " / ") + fixed(get(row), decimals);
+  return out;
+}
+
+// report_md_tables.cpp: the key figures, the differences, the ablations, the closing note
 void summary(Doc& d, const ExperimentResults& r);
 void differences_table(Doc& d, const ExperimentResults& r);
-void tracking_section(Doc& d, const ExperimentResults& r);
-void speed_section(Doc& d, const ExperimentResults& r);
-void obstacle_section(Doc& d, const ExperimentResults& r);
-void fsm_section(Doc& d, const ExperimentResults& r);
-void power_section(Doc& d, const ExperimentResults& r);
-void tune_section(Doc& d, const ExperimentResults& r);
 void ablation_section(Doc& d, const ExperimentResults& r);
 void closing(Doc& d, const ExperimentResults& r);
+// report_md_tracking.cpp: Table IV, the Fig., Table V
+void tracking_section(Doc& d, const ExperimentResults& r);
+void speed_section(Doc& d, const ExperimentResults& r);
+// report_md_sonar.cpp: Tables VI and VII
+void obstacle_section(Doc& d, const ExperimentResults& r);
+void fsm_section(Doc& d, const ExperimentResults& r);
+// report_md_power.cpp: Table VIII and the Ziegler-Nichols check
+void power_section(Doc& d, const ExperimentResults& r);
+void tune_section(Doc& d, const ExperimentResults& r);
 
 }  // namespace lmsim::experiment::md
