@@ -1,6 +1,8 @@
 #include "sim/experiment/analysis.h"
 
 #include <gtest/gtest.h>
+
+#include "sim/error.h"
 #include "trial_fixtures.h"
 
 namespace {
@@ -119,6 +121,38 @@ TEST(ExperimentAnalysis, FsmIntervalsAndSuccess) {
   EXPECT_NEAR(j.threshold_to_brake_ms.mean, 250, 1e-9);
   EXPECT_NEAR(j.recovery.s.mean, 0.4, 1e-12);
   EXPECT_DOUBLE_EQ(j.recovery.success_pct, 100);
+}
+
+// The ablation rows quote each configuration's parameter dump; a run without one is a clear error.
+TEST(ExperimentAnalysis, AblationsQuoteTheRecordedDumps) {
+  const Plan plan = plan_experiment("ablation", Protocol::quick_protocol(), {}, "fw.elf", 1);
+  std::map<std::string, ParamDump> firmware;
+  for (const Group& g : plan.groups) firmware[g.config] = {{"obstacle_mm", "300"}, {"samples", "5"}};
+  firmware["tuned-obstacle-200"]["obstacle_mm"] = "200";
+  for (const char* c : {"tuned-paper-gains", "tuned", "tuned-binary", "tuned-paper-avoid", "tuned-paper-spiral",
+                        "tuned-samples-1"})
+    for (const auto& [k, v] : ParamDump{{"kp", "1"}, {"ki", "2"}, {"kd", "3"}, {"line_mode", "binary"},
+                                        {"forward_ms", "400"}, {"spiral0_mm", "50"}, {"spiral_mm", "300"}})
+      firmware[c][k] = v;
+  const ExperimentResults r = analyze_results(plan, {}, Protocol::quick_protocol(), firmware);
+  ASSERT_EQ(r.ablation.size(), ablations().size());
+  bool seen = false;
+  for (const AblationRow& a : r.ablation) {
+    if (a.config != "tuned-obstacle-200") continue;
+    EXPECT_EQ(a.changes, "obstacle threshold 20 cm (paper) instead of 30 cm");
+    EXPECT_EQ(a.result.trials, 0);  // no trial ran: an empty group, not an error
+    seen = true;
+  }
+  EXPECT_TRUE(seen);
+  EXPECT_EQ(r.meta.firmware.at("tuned").at("obstacle_mm"), "300");
+  EXPECT_TRUE(r.tracking.empty());  // the plan had no Table IV
+  firmware.erase("tuned-binary");
+  try {
+    analyze_results(plan, {}, Protocol::quick_protocol(), firmware);
+    ADD_FAILURE() << "an ablation without its configuration's dump was described";
+  } catch (const lmsim::SimError& e) {
+    EXPECT_NE(std::string(e.what()).find("'tuned-binary'"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
