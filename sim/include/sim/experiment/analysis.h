@@ -40,7 +40,7 @@ AblationResult analyze_ablation(const std::string& protocol, const std::vector<T
 PaperChecks paper_consistency();
 
 // Every section the plan has. firmware: each configuration's parameter dump
-// (results_params.h), which the ablations' descriptions quote; it becomes meta.firmware.
+// (results_firmware.h), which the ablations' descriptions quote; it becomes meta.firmware.
 ExperimentResults analyze_results(const Plan& plan, const Results& res, const Protocol& p,
                                   const std::map<std::string, ParamDump>& firmware);
 

@@ -85,7 +85,6 @@ struct Ablation {
 };
 const std::vector<Ablation>& ablations();
 
-
 // The seed of trial i.
 uint32_t trial_seed(uint32_t base_seed, size_t i);
 
