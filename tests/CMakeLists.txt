@@ -9,6 +9,7 @@ function(lm_unit_test name source)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
 endfunction()
 
+add_subdirectory(contract)
 add_subdirectory(core)
 add_subdirectory(firmware)
 add_subdirectory(sim)
