@@ -7,23 +7,33 @@ namespace lmsim {
 Board::Board(const std::string& elf_path, Hcsr04::ResponseFn sonar_fn)
     : mcu(elf_path), ir(mcu), sonar(mcu, std::move(sonar_fn)), bridge(mcu), uart(mcu), busy(mcu), button(mcu) {
   ir.set_mv(700, 700);
-  uart.on_line([this](const SerialLine& l) {
-    TelemetryRow r;
-    if (!l.text.empty() && l.text[0] >= '0' && l.text[0] <= '9' && parse_telemetry_row(l.text, &r)) {
-      const TimedRow row{l.t_s, r};
-      if (on_row_) on_row_(row);
-      if (keep_rows_) rows_.push_back(row);
-    }
-  });
+  uart.on_line([this](const SerialLine& l) { on_line(l); });
 }
 
-bool Board::wait_for(const std::string& prefix, double timeout_ms, size_t from, std::string* line) {
+void Board::on_line(const SerialLine& l) {
+  if (is_telemetry_header(l.text)) {
+    std::string missing;
+    header_error_.clear();
+    if (!TelemetryLayout::from_header(l.text, &layout_, &missing))
+      header_error_ = "the firmware's telemetry header lacks the column '" + missing + "': " + l.text;
+    return;
+  }
+  TelemetryRow r;
+  if (looks_like_telemetry_row(l.text, layout_) && parse_telemetry_row(l.text, &r, nullptr, nullptr, layout_)) {
+    const TimedRow row{l.t_s, r};
+    if (on_row_) on_row_(row);
+    if (keep_rows_) rows_.push_back(row);
+  }
+}
+
+bool Board::wait_for_line(const std::function<bool(const std::string&)>& match, double timeout_ms, size_t from,
+                          std::string* line) {
   const uint64_t end = mcu.cycle() + Mcu::us_to_cycles(static_cast<uint64_t>(timeout_ms * 1000));
   size_t checked = from;
   while (true) {
     const auto& lines = uart.lines();
     for (; checked < lines.size(); ++checked) {
-      if (lines[checked].text.rfind(prefix, 0) == 0) {
+      if (match(lines[checked].text)) {
         if (line) *line = lines[checked].text;
         return true;
       }
@@ -31,6 +41,10 @@ bool Board::wait_for(const std::string& prefix, double timeout_ms, size_t from, 
     if (mcu.cycle() >= end || mcu.crashed()) return false;
     mcu.run_until(std::min(end, mcu.cycle() + Mcu::us_to_cycles(1000)));
   }
+}
+
+bool Board::wait_for(const std::string& prefix, double timeout_ms, size_t from, std::string* line) {
+  return wait_for_line([&prefix](const std::string& t) { return t.rfind(prefix, 0) == 0; }, timeout_ms, from, line);
 }
 
 void Board::boot(double timeout_ms) {
@@ -41,24 +55,19 @@ void Board::boot(double timeout_ms) {
 std::string Board::command(const std::string& line, double timeout_ms) {
   const size_t from = uart.lines().size();
   uart.send(line);
-  const uint64_t end = mcu.cycle() + Mcu::us_to_cycles(static_cast<uint64_t>(timeout_ms * 1000));
-  size_t checked = from;
-  while (true) {
-    const auto& lines = uart.lines();
-    for (; checked < lines.size(); ++checked) {
-      const std::string& t = lines[checked].text;
-      if (t.rfind("OK", 0) == 0 || t.rfind("ERR", 0) == 0) return t;
-    }
-    if (mcu.cycle() >= end || mcu.crashed())
-      throw SimError("no reply to '" + line + "' within " + std::to_string(int(timeout_ms)) + " ms");
-    mcu.run_until(std::min(end, mcu.cycle() + Mcu::us_to_cycles(1000)));
-  }
+  std::string reply;
+  const auto is_reply = [](const std::string& t) { return t.rfind("OK", 0) == 0 || t.rfind("ERR", 0) == 0; };
+  if (!wait_for_line(is_reply, timeout_ms, from, &reply))
+    throw SimError("no reply to '" + line + "' within " + std::to_string(int(timeout_ms)) + " ms");
+  return reply;
 }
 
 void Board::start_streaming() {
   const size_t from = uart.lines().size();
   uart.send("stream on");
-  if (!wait_for(kTelemetryHeader, 2000, from)) throw SimError("the firmware did not start streaming telemetry");
+  if (!wait_for_line(is_telemetry_header, 2000, from, nullptr))
+    throw SimError("the firmware did not start streaming telemetry");
+  if (!header_error_.empty()) throw SimError(header_error_);
 }
 
 }  // namespace lmsim

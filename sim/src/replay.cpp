@@ -54,10 +54,11 @@ void write_replay_csv(std::ostream& out, const std::vector<ReplayTick>& ticks) {
       }
     }
     if (echoes.empty()) echoes = "-";
-    out << std::lround(t.t_ms) << ',' << r.state << ',' << r.pwm_l << ',' << r.pwm_r << ',' << r.dir << ','
-        << bridge_side(t.bridge.left, t.bridge.brake_left) << ',' << bridge_side(t.bridge.right, t.bridge.brake_right)
-        << ',' << r.raw_l << ',' << r.raw_r << ',' << r.filt_l << ',' << r.filt_r << ',' << echoes << ',' << r.dist
-        << ',' << (r.seen ? 1 : 0) << ',' << r.err << ',' << r.u << ',' << r.t_ms << '\n';
+    out << std::lround(t.t_ms) << ',' << lm::run_state_text(r.state) << ',' << r.pwm_l << ',' << r.pwm_r << ','
+        << r.dir << ',' << bridge_side(t.bridge.left, t.bridge.brake_left) << ','
+        << bridge_side(t.bridge.right, t.bridge.brake_right) << ',' << r.raw_l << ',' << r.raw_r << ',' << r.filt_l
+        << ',' << r.filt_r << ',' << echoes << ',' << r.dist << ',' << (r.seen ? 1 : 0) << ',' << r.err << ','
+        << r.u << ',' << r.t_ms << '\n';
   }
 }
 
@@ -189,7 +190,7 @@ TraceReplay replay_trace(const TelemetryLog& log, const std::string& name, const
     feed(log.rows[k]);
     for (; change < log.changes.size() && log.changes[change].before_row <= k; ++change)
       b.uart.send("set " + log.changes[change].name + " " + log.changes[change].value);
-    const bool rec_running = log.rows[k].state != "IDLE";
+    const bool rec_running = log.rows[k].state != lm::RunState::Idle;
     if (rec_running && !running) b.uart.send("go");
     if (!rec_running && running) b.uart.send("stop");
     running = rec_running;
@@ -215,7 +216,7 @@ TraceReplay replay_trace(const TelemetryLog& log, const std::string& name, const
     }
     const TelemetryRow& sim = *it->second;
     const size_t before = tr.divergences.size();
-    if (sim.state != rec.state) diverge("state", rec.state, sim.state);
+    if (sim.state != rec.state) diverge("state", lm::run_state_text(rec.state), lm::run_state_text(sim.state));
     if (sim.pwm_l != rec.pwm_l) diverge("pwm_l", std::to_string(rec.pwm_l), std::to_string(sim.pwm_l));
     if (sim.pwm_r != rec.pwm_r) diverge("pwm_r", std::to_string(rec.pwm_r), std::to_string(sim.pwm_r));
     if (sim.dir != rec.dir) diverge("dir", rec.dir, sim.dir);

@@ -7,9 +7,9 @@
 
 namespace lmsim {
 
-const char* const kTelemetryHeader = "t_ms,raw_l,raw_r,filt_l,filt_r,echo_us,dist_mm,state,seen,err,u,pwm_l,pwm_r,dir";
-
 namespace {
+
+using Col = lm::TelemetryColumn;
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -40,8 +40,22 @@ bool to_long(const std::string& s, long lo, long hi, long* out) {
   return true;
 }
 
-bool valid_state(const std::string& s) {
-  return s == "FOLLOW" || s == "DETECT" || s == "AVOID" || s == "RECOVER" || s == "SEARCH" || s == "IDLE";
+// The contract's column names, in TelemetryColumn order.
+const std::vector<std::string>& column_names() {
+  static const std::vector<std::string> names = split(LM_TELEMETRY_HEADER, ',');
+  return names;
+}
+
+bool is_name(const std::string& s) {
+  if (s.empty() || s[0] < 'a' || s[0] > 'z') return false;
+  for (char c : s)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  return true;
+}
+
+std::string without_cr(std::string line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return line;
 }
 
 bool valid_dir(const std::string& d) {
@@ -55,72 +69,120 @@ int sign_of(char dir) { return dir == 'F' ? 1 : (dir == 'R' ? -1 : 0); }
 
 }  // namespace
 
+const std::string& telemetry_column_name(lm::TelemetryColumn c) { return column_names().at(static_cast<size_t>(c)); }
+
+TelemetryLayout::TelemetryLayout() {
+  for (size_t i = 0; i < field_.size(); ++i) field_[i] = i;
+}
+
+const TelemetryLayout& TelemetryLayout::contract() {
+  static const TelemetryLayout layout;
+  return layout;
+}
+
+bool TelemetryLayout::from_header(const std::string& line, TelemetryLayout* out, std::string* missing) {
+  const std::vector<std::string> names = split(without_cr(line), ',');
+  TelemetryLayout l;
+  l.fields_ = names.size();
+  for (size_t c = 0; c < lm::kTelemetryColumns; ++c) {
+    size_t at = 0;
+    while (at < names.size() && names[at] != column_names()[c]) ++at;
+    if (at == names.size()) {
+      if (missing) *missing = column_names()[c];
+      return false;
+    }
+    l.field_[c] = at;
+  }
+  *out = l;
+  return true;
+}
+
+bool is_telemetry_header(const std::string& line) {
+  const std::vector<std::string> names = split(without_cr(line), ',');
+  size_t known = 0;
+  for (const std::string& n : names) {
+    if (!is_name(n)) return false;
+    for (const std::string& c : column_names()) known += n == c;
+  }
+  return 2 * known >= lm::kTelemetryColumns;
+}
+
+bool looks_like_telemetry_row(const std::string& line, const TelemetryLayout& layout) {
+  const std::vector<std::string> f = split(line, ',');
+  const size_t at = layout.field(Col::TMs);
+  const std::string& t = at < f.size() ? f[at] : f[0];
+  return !t.empty() && t[0] >= '0' && t[0] <= '9';
+}
+
 int TelemetryRow::signed_left() const { return dir.size() == 2 ? sign_of(dir[0]) * pwm_l : 0; }
 int TelemetryRow::signed_right() const { return dir.size() == 2 ? sign_of(dir[1]) * pwm_r : 0; }
 
-bool parse_telemetry_row(const std::string& line_in, TelemetryRow* row, std::string* error, int* column) {
-  std::string line = line_in;
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  const std::vector<std::string> f = split(line, ',');
-  auto fail = [&](int col, const std::string& why) {
+bool parse_telemetry_row(const std::string& line_in, TelemetryRow* row, std::string* error, int* column,
+                         const TelemetryLayout& layout) {
+  const std::vector<std::string> f = split(without_cr(line_in), ',');
+  auto fail_at = [&](int col, const std::string& why) {
     if (error) *error = why;
     if (column) *column = col;
     return false;
   };
-  if (f.size() != 14) return fail(1, "expected 14 fields, found " + std::to_string(f.size()));
+  auto fail = [&](Col c, const std::string& why) { return fail_at(static_cast<int>(layout.field(c)) + 1, why); };
+  if (f.size() != layout.fields())
+    return fail_at(1, "expected " + std::to_string(layout.fields()) + " fields, found " + std::to_string(f.size()));
+  auto at = [&](Col c) -> const std::string& { return f[layout.field(c)]; };
   TelemetryRow r;
   long v;
-  if (!to_long(f[0], 0, 4294967295L, &v)) return fail(1, "t_ms '" + f[0] + "' is not a time in ms");
+  if (!to_long(at(Col::TMs), 0, 4294967295L, &v))
+    return fail(Col::TMs, "t_ms '" + at(Col::TMs) + "' is not a time in ms");
   r.t_ms = static_cast<uint32_t>(v);
+  const Col adc_cols[4] = {Col::RawL, Col::RawR, Col::FiltL, Col::FiltR};
   uint16_t* adc[4] = {&r.raw_l, &r.raw_r, &r.filt_l, &r.filt_r};
   for (int i = 0; i < 4; ++i) {
-    if (!to_long(f[1 + i], 0, 1023, &v)) return fail(2 + i, "'" + f[1 + i] + "' is not an ADC count 0..1023");
+    if (!to_long(at(adc_cols[i]), 0, 1023, &v))
+      return fail(adc_cols[i], "'" + at(adc_cols[i]) + "' is not an ADC count 0..1023");
     *adc[i] = static_cast<uint16_t>(v);
   }
-  if (f[5] != "-") {
-    for (const std::string& e : split(f[5], ';')) {
+  if (at(Col::EchoUs) != "-") {
+    for (const std::string& e : split(at(Col::EchoUs), ';')) {
       EchoField ef;
       if (e == "none") ef.kind = EchoField::Kind::NoEcho;
       else if (e == "noresp") ef.kind = EchoField::Kind::NoResponse;
       else if (e == "stuck") ef.kind = EchoField::Kind::Stuck;
       else if (to_long(e, 0, 65535, &v)) ef.width_us = static_cast<uint32_t>(v);
-      else return fail(6, "echo '" + e + "' is not a width in us, none, noresp, stuck or -");
+      else return fail(Col::EchoUs, "echo '" + e + "' is not a width in us, none, noresp, stuck or -");
       r.echoes.push_back(ef);
     }
   }
-  r.dist = f[6];
-  for (const std::string& d : split(f[6], ';')) {
+  r.dist = at(Col::DistMm);
+  for (const std::string& d : split(r.dist, ';')) {
     if (!(d == "<20" || d == ">4000" || d == "none" || d == "fault" || to_long(d, 0, 4000, &v)))
-      return fail(7, "dist_mm '" + d + "' is not mm, <20, >4000, none or fault");
+      return fail(Col::DistMm, "dist_mm '" + d + "' is not mm, <20, >4000, none or fault");
     r.dists.push_back(d);
   }
   if (!r.echoes.empty() && r.dists.size() != r.echoes.size() && r.dists.size() != 1)
-    return fail(7, "dist_mm has " + std::to_string(r.dists.size()) + " distances for " +
-                       std::to_string(r.echoes.size()) + " echoes");
-  if (!valid_state(f[7])) return fail(8, "unknown state '" + f[7] + "'");
-  r.state = f[7];
-  if (f[8] != "0" && f[8] != "1") return fail(9, "seen must be 0 or 1");
-  r.seen = f[8] == "1";
-  if (!to_long(f[9], -1000, 1000, &v)) return fail(10, "err '" + f[9] + "' is not -1000..1000");
+    return fail(Col::DistMm, "dist_mm has " + std::to_string(r.dists.size()) + " distances for " +
+                                 std::to_string(r.echoes.size()) + " echoes");
+  if (!lm::parse_run_state(at(Col::State).c_str(), &r.state))
+    return fail(Col::State, "unknown state '" + at(Col::State) + "'");
+  if (at(Col::Seen) != "0" && at(Col::Seen) != "1") return fail(Col::Seen, "seen must be 0 or 1");
+  r.seen = at(Col::Seen) == "1";
+  if (!to_long(at(Col::Err), -1000, 1000, &v)) return fail(Col::Err, "err '" + at(Col::Err) + "' is not -1000..1000");
   r.err = static_cast<int>(v);
-  if (!to_long(f[10], -255, 255, &v)) return fail(11, "u '" + f[10] + "' is not -255..255");
+  if (!to_long(at(Col::U), -255, 255, &v)) return fail(Col::U, "u '" + at(Col::U) + "' is not -255..255");
   r.u = static_cast<int>(v);
-  if (!to_long(f[11], 0, 255, &v)) return fail(12, "pwm_l '" + f[11] + "' is not 0..255");
+  if (!to_long(at(Col::PwmL), 0, 255, &v)) return fail(Col::PwmL, "pwm_l '" + at(Col::PwmL) + "' is not 0..255");
   r.pwm_l = static_cast<int>(v);
-  if (!to_long(f[12], 0, 255, &v)) return fail(13, "pwm_r '" + f[12] + "' is not 0..255");
+  if (!to_long(at(Col::PwmR), 0, 255, &v)) return fail(Col::PwmR, "pwm_r '" + at(Col::PwmR) + "' is not 0..255");
   r.pwm_r = static_cast<int>(v);
-  if (!valid_dir(f[13])) return fail(14, "dir '" + f[13] + "' is not two of F R B C");
-  r.dir = f[13];
+  if (!valid_dir(at(Col::Dir))) return fail(Col::Dir, "dir '" + at(Col::Dir) + "' is not two of F R B C");
+  r.dir = at(Col::Dir);
   *row = r;
   return true;
 }
 
 bool looks_like_telemetry_log(const std::string& text) {
   std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line == kTelemetryHeader) return true;
-  }
+  for (std::string line; std::getline(in, line);)
+    if (is_telemetry_header(line)) return true;
   return false;
 }
 
@@ -128,6 +190,7 @@ TelemetryLog parse_telemetry_log(const std::string& text, const std::string& nam
   TelemetryLog log;
   std::istringstream in(text);
   bool header = false;
+  TelemetryLayout layout;
   int n = 0;
   for (std::string line; std::getline(in, line);) {
     ++n;
@@ -141,7 +204,10 @@ TelemetryLog parse_telemetry_log(const std::string& text, const std::string& nam
       }
       continue;
     }
-    if (line == kTelemetryHeader) {
+    if (is_telemetry_header(line)) {  // the columns by name, as this firmware printed them
+      std::string missing;
+      if (!TelemetryLayout::from_header(line, &layout, &missing))
+        throw file_error(name, n, 0, "the telemetry header lacks the column '" + missing + "'");
       header = true;
       continue;
     }
@@ -152,18 +218,18 @@ TelemetryLog parse_telemetry_log(const std::string& text, const std::string& nam
         log.changes.push_back({log.rows.size(), rest.substr(0, eq), rest.substr(eq + 1)});
       continue;
     }
-    if (!header || line.empty() || line[0] < '0' || line[0] > '9') continue;  // other replies, boot text
+    if (!header || !looks_like_telemetry_row(line, layout)) continue;  // other replies, boot text
     TelemetryRow row;
     std::string why;
     int col = 0;
-    if (!parse_telemetry_row(line, &row, &why, &col)) throw file_error(name, n, col, why);
+    if (!parse_telemetry_row(line, &row, &why, &col, layout)) throw file_error(name, n, col, why);
     if (!log.rows.empty() && row.t_ms < log.rows.back().t_ms)
       throw file_error(name, n, 1, "time goes backwards (" + std::to_string(row.t_ms) + " ms after " +
                                        std::to_string(log.rows.back().t_ms) + " ms)");
     log.rows.push_back(row);
     log.row_lines.push_back(n);
   }
-  if (!header) throw file_error(name, 0, 0, std::string("no telemetry header '") + kTelemetryHeader + "' found");
+  if (!header) throw file_error(name, 0, 0, "no telemetry header '" LM_TELEMETRY_HEADER "' found");
   return log;
 }
 

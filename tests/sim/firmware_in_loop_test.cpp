@@ -39,7 +39,7 @@ class FirmwareTest : public ::testing::Test {
     echo.value = cm;
   }
   void no_echo() { echo.kind = lmsim::Hcsr04::Response::Kind::NoEcho; }
-  std::string state() const { return board.last_row() ? board.last_row()->state : "?"; }
+  std::string state() const { return board.last_row() ? lm::run_state_text(board.last_row()->state) : "?"; }
   double now_ms() const { return board.mcu.time_s() * 1000; }
 
   // Time of the first change at or after t0 matching pred.
@@ -93,10 +93,11 @@ TEST_F(FirmwareTest, PaperObstacleSequenceAndDurations) {
   board.run_ms(6000);
 
   // States in order, from the telemetry (rows before `go` took effect are IDLE).
-  std::vector<std::string> states;
+  std::vector<lm::RunState> states;
   for (const auto& r : board.telemetry())
-    if (r.row.state != "IDLE" && (states.empty() || states.back() != r.row.state)) states.push_back(r.row.state);
-  const std::vector<std::string> expected = {"FOLLOW", "DETECT", "AVOID"};
+    if (r.row.state != lm::RunState::Idle && (states.empty() || states.back() != r.row.state))
+      states.push_back(r.row.state);
+  const std::vector<lm::RunState> expected = {lm::RunState::Follow, lm::RunState::Detect, lm::RunState::Avoid};
   ASSERT_GE(states.size(), expected.size());
   EXPECT_TRUE(std::equal(expected.begin(), expected.end(), states.begin()));
 
@@ -128,7 +129,7 @@ TEST_F(FirmwareTest, ObstacleGoneDuringDetectReturnsToFollow) {
   board.run_ms(300);
   EXPECT_EQ(state(), "FOLLOW");
   bool avoided = false;
-  for (const auto& r : board.telemetry()) avoided = avoided || r.row.state == "AVOID";
+  for (const auto& r : board.telemetry()) avoided = avoided || r.row.state == lm::RunState::Avoid;
   EXPECT_FALSE(avoided);
 }
 
@@ -145,7 +146,7 @@ TEST_F(FirmwareTest, LineLostForMoreThanTenSamplesSearchesAtPwm100) {
   bool entered = false;
   for (size_t i = from; i < board.telemetry().size() && !entered; ++i) {
     const auto& r = board.telemetry()[i].row;
-    if (r.state == "SEARCH") entered = true;
+    if (r.state == lm::RunState::Search) entered = true;
     else unseen_before = r.seen ? 0 : unseen_before + 1;
   }
   EXPECT_TRUE(entered);
@@ -337,9 +338,9 @@ TEST_F(FirmwareTest, NoEchoAndStuckEchoNeverStopLineFollowing) {
   int rows = 0;
   bool saw_stuck = false, saw_noresp = false;
   for (const auto& r : board.telemetry()) {
-    if (r.row.state == "IDLE") continue;
+    if (r.row.state == lm::RunState::Idle) continue;
     ++rows;
-    EXPECT_EQ(r.row.state, "FOLLOW");
+    EXPECT_EQ(r.row.state, lm::RunState::Follow);
     EXPECT_EQ(r.row.dir, "FF");
     for (const auto& e : r.row.echoes) {
       saw_stuck = saw_stuck || e.kind == lmsim::EchoField::Kind::Stuck;

@@ -22,6 +22,8 @@ lm_cli_test(lmsim_replay_bad_not_a_number 2 "bad_not_a_number.csv:4:5: ir_left_m
 lm_cli_test(lmsim_replay_bad_time_backwards 2 "bad_time_backwards.csv:4:1: time goes backwards" replay ${LM_BAD}/bad_time_backwards.csv)
 lm_cli_test(lmsim_replay_bad_truncated 2 "bad_truncated.csv:3:12: truncated line" replay ${LM_BAD}/bad_truncated.csv)
 lm_cli_test(lmsim_replay_bad_trace_truncated 2 "bad_trace_truncated.log:7:1: expected 14 fields, found 6" replay ${LM_BAD}/bad_trace_truncated.log)
+lm_cli_test(lmsim_replay_bad_trace_missing_column 2 "bad_trace_missing_column.log:2: the telemetry header lacks the column 'state'"
+            replay ${LM_BAD}/bad_trace_missing_column.log)
 lm_cli_test(lmsim_replay_bad_trace_value 2 "bad_trace_value.log:3:3: '2000' is not an ADC count" replay ${LM_BAD}/bad_trace_value.log)
 lm_cli_test(lmsim_replay_missing_file 2 "File does not exist" replay ${LM_BAD}/no_such_file.csv)
 lm_cli_test(lmsim_replay_missing_elf 2 "firmware not found" replay ${LM_TRACES}/steer.csv --elf ${LM_BAD}/no_such.elf)

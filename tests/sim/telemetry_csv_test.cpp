@@ -15,7 +15,7 @@ TEST(TelemetryCsv, ParsesARow) {
   ASSERT_EQ(r.echoes.size(), 2u);
   EXPECT_EQ(r.echoes[1].width_us, 901u);
   EXPECT_EQ(r.dist, "150");
-  EXPECT_EQ(r.state, "AVOID");
+  EXPECT_EQ(r.state, lm::RunState::Avoid);
   EXPECT_TRUE(r.seen);
   EXPECT_EQ(r.err, 151);
   EXPECT_EQ(r.u, -12);
@@ -101,12 +101,98 @@ TEST(TelemetryCsv, LogErrors) {
     }
     return std::string();
   };
-  const std::string h = std::string(lmsim::kTelemetryHeader) + "\n";
+  const std::string h = std::string(LM_TELEMETRY_HEADER) + "\n";
   EXPECT_NE(err("no header here\n").find("t.log: no telemetry header"), std::string::npos);
   EXPECT_NE(err(h + "100,0,0,0,0,-,none,IDLE,0,0,0,0,0,CC\n50,0,0,0,0,-,none,IDLE,0,0,0,0,0,CC\n")
                 .find("t.log:3:1: time goes backwards"),
             std::string::npos);
   EXPECT_NE(err(h + "100,0,0,0,0,-,none,IDLE,0,0,0,0\n").find("t.log:2:1: expected 14 fields"), std::string::npos);
+  // A header without one of the contract's columns: the line and the column's name.
+  EXPECT_EQ(err("# kp=1\nt_ms,raw_l,raw_r,filt_l,filt_r,echo_us,dist_mm,seen,err,u,pwm_l,pwm_r,dir\n"),
+            "t.log:2: the telemetry header lacks the column 'state'");
+}
+
+TEST(TelemetryCsv, ColumnNamesComeFromTheContract) {
+  EXPECT_EQ(lmsim::telemetry_column_name(lm::TelemetryColumn::TMs), "t_ms");
+  EXPECT_EQ(lmsim::telemetry_column_name(lm::TelemetryColumn::DistMm), "dist_mm");
+  EXPECT_EQ(lmsim::telemetry_column_name(lm::TelemetryColumn::State), "state");
+  EXPECT_EQ(lmsim::telemetry_column_name(lm::TelemetryColumn::Dir), "dir");
+  const lmsim::TelemetryLayout& c = lmsim::TelemetryLayout::contract();
+  EXPECT_EQ(c.fields(), lm::kTelemetryColumns);
+  EXPECT_EQ(c.field(lm::TelemetryColumn::State), 7u);
+}
+
+TEST(TelemetryCsv, HeaderLinesAndOtherLines) {
+  struct Case {
+    const char* line;
+    bool header;
+  };
+  const Case cases[] = {
+      {LM_TELEMETRY_HEADER, true},
+      {LM_TELEMETRY_HEADER "\r", true},
+      {"dir,pwm_r,pwm_l,u,err,seen,state,dist_mm,echo_us,filt_r,filt_l,raw_r,raw_l,t_ms", true},  // any order
+      {"t_ms,raw_l,raw_r,filt_l,filt_r,echo_us,dist_mm,seen,err,u,pwm_l,pwm_r,dir", true},  // lacks state, still one
+      {LM_TELEMETRY_HEADER ",vbat_mv", true},
+      {"t_ms,ir_left_mv,ir_right_mv,distance_cm", false},  // a waveform
+      {"t_ms,ir_left_mv,ir_right_mv,distance_cm,serial", false},
+      {"551,143,143,143,143,5828,1000,IDLE,0,0,0,0,0,CC", false},
+      {"# t_ms=1", false},
+      {"OK stream on", false},
+      {"", false},
+  };
+  for (const Case& c : cases) EXPECT_EQ(lmsim::is_telemetry_header(c.line), c.header) << c.line;
+}
+
+TEST(TelemetryCsv, RowsAreLinesWhoseTimeStartsWithADigit) {
+  lmsim::TelemetryLayout state_first;
+  ASSERT_TRUE(lmsim::TelemetryLayout::from_header(
+      "state,t_ms,raw_l,raw_r,filt_l,filt_r,echo_us,dist_mm,seen,err,u,pwm_l,pwm_r,dir", &state_first));
+  EXPECT_TRUE(lmsim::looks_like_telemetry_row("551,143,143,143,143,5828,1000,IDLE,0,0,0,0,0,CC"));
+  EXPECT_TRUE(lmsim::looks_like_telemetry_row("100,0,0"));  // truncated: still a row, to report
+  EXPECT_FALSE(lmsim::looks_like_telemetry_row("OK base_pwm=100"));
+  EXPECT_FALSE(lmsim::looks_like_telemetry_row("# kp=1"));
+  EXPECT_FALSE(lmsim::looks_like_telemetry_row(""));
+  EXPECT_TRUE(lmsim::looks_like_telemetry_row("IDLE,551,143,143,143,143,5828,1000,0,0,0,0,0,CC", state_first));
+  EXPECT_FALSE(lmsim::looks_like_telemetry_row("IDLE,551,143,143,143,143,5828,1000,0,0,0,0,0,CC"));
+}
+
+// The firmware's header says where each column is: another order, and a
+// column the contract does not know, still read by name.
+TEST(TelemetryCsv, RowsLaidOutAsTheirHeader) {
+  lmsim::TelemetryLayout l;
+  std::string missing;
+  ASSERT_TRUE(lmsim::TelemetryLayout::from_header(
+      "state,dir,t_ms,vbat_mv,raw_l,raw_r,filt_l,filt_r,echo_us,dist_mm,seen,err,u,pwm_l,pwm_r", &l, &missing));
+  EXPECT_EQ(l.fields(), 15u);
+  EXPECT_EQ(l.field(lm::TelemetryColumn::State), 0u);
+  EXPECT_EQ(l.field(lm::TelemetryColumn::TMs), 2u);
+  lmsim::TelemetryRow r;
+  ASSERT_TRUE(lmsim::parse_telemetry_row("SEARCH,RF,2401,7400,347,143,347,143,876,150,1,151,-12,100,100", &r, nullptr,
+                                         nullptr, l));
+  EXPECT_EQ(r.state, lm::RunState::Search);
+  EXPECT_EQ(r.t_ms, 2401u);
+  EXPECT_EQ(r.raw_l, 347);
+  EXPECT_EQ(r.dist, "150");
+  EXPECT_EQ(r.signed_left(), -100);
+  std::string why;
+  int col = 0;
+  EXPECT_FALSE(lmsim::parse_telemetry_row("DANCE,RF,2401,7400,347,143,347,143,876,150,1,151,-12,100,100", &r, &why,
+                                          &col, l));
+  EXPECT_EQ(col, 1) << why;  // the column of the line, not of the contract
+  EXPECT_FALSE(lmsim::TelemetryLayout::from_header("t_ms,raw_l,raw_r", &l, &missing));
+  EXPECT_EQ(missing, "filt_l");
+}
+
+TEST(TelemetryCsv, LogReadByItsHeadersNames) {
+  const std::string text =
+      "# tick_ms=50\n"
+      "state,t_ms,raw_l,raw_r,filt_l,filt_r,echo_us,dist_mm,seen,err,u,pwm_l,pwm_r,dir\n"
+      "FOLLOW,601,143,143,143,143,5828,1000,0,0,0,150,150,FF\n";
+  const lmsim::TelemetryLog log = lmsim::parse_telemetry_log(text, "t.log");
+  ASSERT_EQ(log.rows.size(), 1u);
+  EXPECT_EQ(log.rows[0].state, lm::RunState::Follow);
+  EXPECT_EQ(log.rows[0].t_ms, 601u);
+  EXPECT_TRUE(lmsim::looks_like_telemetry_log(text));
 }
 
 }  // namespace

@@ -43,7 +43,8 @@ class Board {
   std::string command(const std::string& line, double timeout_ms = 3000);
   // Runs until a line starting with prefix arrives after index `from`.
   bool wait_for(const std::string& prefix, double timeout_ms, size_t from = 0, std::string* line = nullptr);
-  // `stream on` and wait for the header.
+  // `stream on` and wait for the header; throws SimError when none comes or
+  // it lacks one of the contract's columns.
   void start_streaming();
 
   const std::vector<TimedRow>& telemetry() const { return rows_; }
@@ -53,6 +54,8 @@ class Board {
   void keep_rows(bool keep) { keep_rows_ = keep; }
   void clear_telemetry() { rows_.clear(); }
   const TelemetryRow* last_row() const { return rows_.empty() ? nullptr : &rows_.back().row; }
+  // The columns as the firmware's last header line laid them out (the contract's before one arrives).
+  const TelemetryLayout& telemetry_layout() const { return layout_; }
 
   Mcu mcu;
   IrSensors ir;
@@ -63,6 +66,12 @@ class Board {
   Button button;
 
  private:
+  bool wait_for_line(const std::function<bool(const std::string&)>& match, double timeout_ms, size_t from,
+                     std::string* line);
+  void on_line(const SerialLine& l);
+
+  TelemetryLayout layout_;
+  std::string header_error_;  // the last header lacked a column: why
   std::vector<TimedRow> rows_;
   std::function<void(const TimedRow&)> on_row_;
   bool keep_rows_ = true;

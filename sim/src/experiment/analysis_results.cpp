@@ -36,7 +36,7 @@ json path_json(const TrialRecord& r) {
     t.push_back(std::round(f.t_s * 100) / 100);
     x.push_back(std::round(f.x_cm * 10) / 10);
     y.push_back(std::round(f.y_cm * 10) / 10);
-    st.push_back(f.state);
+    st.push_back(lm::run_state_text(f.state));
   }
   return {{"t_s", t}, {"x_cm", x}, {"y_cm", y}, {"state", st}, {"completed", r.completed},
           {"end_reason", r.end_reason}, {"collisions", r.collisions}, {"params", r.params}};

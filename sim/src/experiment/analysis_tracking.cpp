@@ -81,7 +81,7 @@ json trace_json(const std::vector<twin::Sample>& trace, double until_s) {
     if (f.t_s < 0 || f.t_s > until_s) continue;
     t.push_back(std::round(f.t_s * 1000) / 1000);
     e.push_back(std::round(f.lateral_cm * 1000) / 1000);
-    st.push_back(f.state);
+    st.push_back(lm::run_state_text(f.state));
   }
   return {{"t_s", t}, {"lateral_cm", e}, {"state", st}};
 }

@@ -4,12 +4,11 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "core/ultrasonic.h"
-
 namespace lmsim::experiment {
 
 FirmwareLog parse_firmware_log(const std::vector<SerialLine>& lines) {
   FirmwareLog log;
+  TelemetryLayout layout;  // the contract's, until the firmware prints its header
   for (const SerialLine& l : lines) {
     const std::string& s = l.text;
     if (s.rfind("# ", 0) == 0) {
@@ -17,8 +16,12 @@ FirmwareLog parse_firmware_log(const std::vector<SerialLine>& lines) {
       if (eq != std::string::npos && s.find(' ', 2) > eq) log.params[s.substr(2, eq - 2)] = s.substr(eq + 1);
       continue;
     }
+    if (is_telemetry_header(s)) {
+      TelemetryLayout::from_header(s, &layout);  // lacking a column: rows fail to parse and are skipped
+      continue;
+    }
     TelemetryRow row;
-    if (parse_telemetry_row(s, &row)) log.rows.push_back(LoggedRow{l.t_s, row});
+    if (parse_telemetry_row(s, &row, nullptr, nullptr, layout)) log.rows.push_back(LoggedRow{l.t_s, row});
   }
   return log;
 }
@@ -31,28 +34,32 @@ int param_int(const FirmwareLog& log, const std::string& name, int fallback) {
   return end == it->second.c_str() ? fallback : static_cast<int>(v);
 }
 
+namespace {
+
+// A dist_mm entry: mm, "<20" (too close), ">4000", "none" or "fault".
+PingReading reading(double t_s, const std::string& dist) {
+  PingReading p{t_s, false, 0};
+  if (dist == "<20") {
+    p.ranged = true;
+  } else if (!dist.empty() && dist[0] >= '0' && dist[0] <= '9') {
+    p.ranged = true;
+    p.distance_cm = std::atoi(dist.c_str()) / 10.0;
+  }
+  return p;
+}
+
+}  // namespace
+
 std::vector<PingReading> pings(const FirmwareLog& log, double from_s, double to_s) {
-  // temp_c is printed with one decimal ("20.0"); the firmware works in 0.1 degC.
-  int16_t temperature_dc = 200;
-  if (const auto it = log.params.find("temp_c"); it != log.params.end())
-    temperature_dc = static_cast<int16_t>(std::lround(std::atof(it->second.c_str()) * 10));
-  const uint16_t speed = lm::speed_of_sound_cm_s(temperature_dc);
   std::vector<PingReading> out;
   for (const LoggedRow& r : log.rows) {
     if (r.t_s <= from_s || r.t_s > to_s) continue;
-    for (const EchoField& e : r.row.echoes) {
-      PingReading p{r.t_s, false, 0};
-      if (e.kind == EchoField::Kind::Width) {
-        const lm::Range range =
-            lm::echo_to_range(lm::EchoSample{lm::EchoStatus::Ok, static_cast<uint16_t>(e.width_us)}, speed);
-        if (range.status == lm::RangeStatus::Ok) {
-          p.ranged = true;
-          p.distance_cm = range.distance_mm / 10.0;
-        } else if (range.status == lm::RangeStatus::TooClose) {
-          p.ranged = true;
-        }
-      }
-      out.push_back(p);
+    const size_t n = r.row.echoes.size();
+    const bool each = r.row.dists.size() == n;
+    for (size_t i = 0; i < n; ++i) {
+      if (each) out.push_back(reading(r.t_s, r.row.dists[i]));
+      else if (i + 1 == n && !r.row.dists.empty()) out.push_back(reading(r.t_s, r.row.dists.back()));
+      else out.push_back(PingReading{r.t_s, false, 0});
     }
   }
   return out;
@@ -89,18 +96,18 @@ FsmEvents fsm_events(const std::vector<twin::StateChange>& states, const Firmwar
   double last_detect = -1, avoid_t = -1, recover_t = -1, search_t = -1;
   for (const twin::StateChange& c : states) {
     const double t = c.t_s - go_t_s;
-    if (c.state == "DETECT") {
+    if (c.state == lm::RunState::Detect) {
       ++e.detect_entries;
       if (avoid_t < 0) last_detect = t;
-    } else if (c.state == "AVOID") {
+    } else if (c.state == lm::RunState::Avoid) {
       ++e.avoid_entries;
       if (avoid_t < 0) avoid_t = t;
-    } else if (c.state == "RECOVER") {
+    } else if (c.state == lm::RunState::Recover) {
       if (avoid_t >= 0 && recover_t < 0) recover_t = t;
-    } else if (c.state == "SEARCH") {
+    } else if (c.state == lm::RunState::Search) {
       if (search_t < 0) search_t = t;
       if (recover_t >= 0 && e.reacquire_s < 0) e.reacquired_via_search = true;
-    } else if (c.state == "FOLLOW") {
+    } else if (c.state == lm::RunState::Follow) {
       if (recover_t >= 0 && e.reacquire_s < 0) e.reacquire_s = t;
       if (search_t >= 0 && e.found_s < 0) e.found_s = t;
     }
@@ -111,7 +118,7 @@ FsmEvents fsm_events(const std::vector<twin::StateChange>& states, const Firmwar
   e.search_s = search_t;
   if (avoid_t >= 0) {
     for (const LoggedRow& r : log.rows) {
-      if (r.t_s - go_t_s < avoid_t - 1e-9 || r.row.state != "AVOID") continue;
+      if (r.t_s - go_t_s < avoid_t - 1e-9 || r.row.state != lm::RunState::Avoid) continue;
       if (r.row.dir == "RR") {
         e.reverse_s = r.t_s - go_t_s;
         break;

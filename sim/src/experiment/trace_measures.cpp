@@ -12,14 +12,12 @@ namespace {
 
 constexpr double kOnLineCm = 15;  // frames farther from the line do not count as progress
 
-bool following(const std::string& state) { return state == "FOLLOW" || state == "DETECT"; }
-
 }  // namespace
 
 double stretch_speed_m_s(const std::vector<twin::Sample>& s, double from_cm, double to_cm) {
   double t_from = -1;
   for (const twin::Sample& f : s) {
-    if (std::fabs(f.lateral_cm) > kOnLineCm || f.state == "IDLE") continue;
+    if (std::fabs(f.lateral_cm) > kOnLineCm || f.state == lm::RunState::Idle) continue;
     if (t_from < 0 && f.s_cm >= from_cm) t_from = f.t_s;
     if (t_from >= 0 && f.s_cm >= to_cm) return f.t_s > t_from ? (to_cm - from_cm) / 100.0 / (f.t_s - t_from) : -1;
   }
@@ -30,7 +28,7 @@ double window_rmse_cm(const std::vector<twin::Sample>& s, double t0_s, double t1
   double sum = 0;
   size_t n = 0;
   for (const twin::Sample& f : s) {
-    if (f.t_s < t0_s || f.t_s > t1_s || !following(f.state)) continue;
+    if (f.t_s < t0_s || f.t_s > t1_s || !lm::is_following(f.state)) continue;
     sum += f.lateral_cm * f.lateral_cm;
     ++n;
   }

@@ -13,7 +13,10 @@
 namespace lmsim::experiment {
 namespace {
 
-bool following(const std::string& state) { return state == "FOLLOW" || state == "DETECT"; }
+double seconds_in(const twin::TwinResult& r, lm::RunState s) {
+  const auto it = r.state_time_s.find(s);
+  return it == r.state_time_s.end() ? 0 : it->second;
+}
 
 void fill(const TrialSpec& spec, const twin::TwinResult& r, TrialRecord& out) {
   out.completed = r.completed;
@@ -29,8 +32,7 @@ void fill(const TrialSpec& spec, const twin::TwinResult& r, TrialRecord& out) {
   out.error_sd_cm = r.tracking.stddev;
   out.error_max_cm = r.tracking.max;
   out.error_rmse_cm = r.tracking.rmse_about_zero;
-  out.follow_s = (r.state_time_s.count("FOLLOW") ? r.state_time_s.at("FOLLOW") : 0) +
-                 (r.state_time_s.count("DETECT") ? r.state_time_s.at("DETECT") : 0);
+  out.follow_s = seconds_in(r, lm::RunState::Follow) + seconds_in(r, lm::RunState::Detect);
   out.line_lost_events = r.line_lost_events;
   out.collisions = r.collisions;
   out.resets = r.resets;
@@ -79,7 +81,7 @@ void fill(const TrialSpec& spec, const twin::TwinResult& r, TrialRecord& out) {
   if (spec.oscillation_skip_s >= 0) {
     std::vector<double> t, e;
     for (const twin::Sample& f : r.samples) {
-      if (f.t_s < go + spec.oscillation_skip_s || !following(f.state)) continue;
+      if (f.t_s < go + spec.oscillation_skip_s || !lm::is_following(f.state)) continue;
       t.push_back(f.t_s);
       e.push_back(f.lateral_cm);
     }

@@ -5,6 +5,14 @@ namespace {
 
 using nlohmann::json;
 
+// A frame's state: its name in JSON ("FOLLOW" ..), as the firmware prints it.
+lm::RunState state_from_json(const json& j) {
+  lm::RunState s;
+  if (!lm::parse_run_state(j.get<std::string>().c_str(), &s))
+    throw json::other_error::create(501, "unknown state '" + j.get<std::string>() + "'", &j);
+  return s;
+}
+
 // One table of fields per struct, used both ways.
 template <class F>
 void spec_fields(TrialSpec& s, F&& f) {
@@ -127,7 +135,7 @@ json record_to_json(const TrialRecord& r) {
                       {"period_cv", o.period_cv}, {"amplitude_cm", o.amplitude_cm}, {"trend", o.trend}};
   json trace = json::array();
   for (const twin::Sample& f : r.trace)
-    trace.push_back({f.t_s, f.x_cm, f.y_cm, f.heading_rad, f.s_cm, f.lateral_cm, f.state});
+    trace.push_back({f.t_s, f.x_cm, f.y_cm, f.heading_rad, f.s_cm, f.lateral_cm, lm::run_state_text(f.state)});
   j["trace"] = trace;
   j["params"] = r.params;
   return j;
@@ -149,7 +157,7 @@ TrialRecord record_from_json(const json& j) {
   for (const json& f : j.at("trace"))
     r.trace.push_back(twin::Sample{f.at(0).get<double>(), f.at(1).get<double>(), f.at(2).get<double>(),
                                    f.at(3).get<double>(), f.at(4).get<double>(), f.at(5).get<double>(),
-                                   f.at(6).get<std::string>()});
+                                   state_from_json(f.at(6))});
   return r;
 }
 

@@ -13,10 +13,15 @@ const char* mode_name(Mode m) {
   return "?";
 }
 
-Mode mode_of(const std::string& state, bool on_curve) {
-  if (state == "FOLLOW" || state == "DETECT") return on_curve ? Mode::Curve : Mode::Straight;
-  if (state == "AVOID") return Mode::Avoid;
-  if (state == "RECOVER" || state == "SEARCH") return Mode::Search;
+Mode mode_of(lm::RunState state, bool on_curve) {
+  switch (state) {
+    case lm::RunState::Follow:
+    case lm::RunState::Detect: return on_curve ? Mode::Curve : Mode::Straight;
+    case lm::RunState::Avoid: return Mode::Avoid;
+    case lm::RunState::Recover:
+    case lm::RunState::Search: return Mode::Search;
+    case lm::RunState::Idle: break;
+  }
   return Mode::Idle;
 }
 

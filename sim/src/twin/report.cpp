@@ -17,11 +17,19 @@
 #endif
 
 namespace lmsim::twin {
+namespace {
+
+// Seconds in the i-th FSM state (contract/states.h order); 0 if never entered.
+double state_time(const TwinResult& r, uint8_t i) {
+  const auto it = r.state_time_s.find(lm::run_state(static_cast<lm::State>(i), true));
+  return it == r.state_time_s.end() ? 0.0 : it->second;
+}
+
+}  // namespace
 
 nlohmann::json twin_json(const TwinResult& r) {
   nlohmann::json states = nlohmann::json::object();
-  for (const char* s : {"FOLLOW", "DETECT", "AVOID", "RECOVER", "SEARCH"})
-    states[s] = r.state_time_s.count(s) ? r.state_time_s.at(s) : 0.0;
+  for (uint8_t i = 0; i < lm::kStateCount; ++i) states[lm::state_text(static_cast<lm::State>(i))] = state_time(r, i);
   int met = 0, detected = 0, avoided = 0;
   nlohmann::json obstacles = nlohmann::json::array();
   for (const auto& o : r.obstacles) {
@@ -85,8 +93,8 @@ void print_twin_table(std::ostream& out, const TwinResult& r) {
   row("tracking error RMSE [cm]", f("%.2f  (%.0f camera frames at 240 Hz)", r.tracking.rmse_about_zero,
                                     static_cast<double>(r.tracking.n)));
   std::string st;
-  for (const char* s : {"FOLLOW", "DETECT", "AVOID", "RECOVER", "SEARCH"}) {
-    std::snprintf(b, sizeof b, "%s %.1f  ", s, r.state_time_s.count(s) ? r.state_time_s.at(s) : 0.0);
+  for (uint8_t i = 0; i < lm::kStateCount; ++i) {
+    std::snprintf(b, sizeof b, "%s %.1f  ", lm::state_text(static_cast<lm::State>(i)), state_time(r, i));
     st += b;
   }
   row("time in state [s]", st);
@@ -137,7 +145,7 @@ bool write_twin_outputs(const std::string& dir, const TwinResult& r, const std::
     for (const auto& s : r.samples) {
       std::snprintf(b, sizeof b, "%.4f,%.2f,%.2f,%.4f,%.2f,%.3f,", s.t_s, s.x_cm, s.y_cm, s.heading_rad, s.s_cm,
                     s.lateral_cm);
-      f << b << s.state << "\n";
+      f << b << lm::run_state_text(s.state) << "\n";
     }
   }
   const world::Track track = world::Track::load(track_name);

@@ -34,8 +34,6 @@ constexpr double kCompleteMarginCm = 2;
 
 double nominal_speed_m_s(int pwm) { return std::max(0.05, 0.003 * (pwm - 16.7)); }
 
-bool following(const std::string& s) { return s == "FOLLOW" || s == "DETECT"; }
-
 // Everything one run owns; the cycle-timer callbacks reach it through `this`.
 class Run {
  public:
@@ -62,7 +60,7 @@ class Run {
   TwinResult res_;
 
   double calibrate_fraction_ = -1;  // >= 0: both sensors see this much black (calibration)
-  std::string state_ = "IDLE";
+  lm::RunState state_ = lm::RunState::Idle;
   bool started_ = false;
   bool ran_ = false;                // the firmware has left IDLE since `go`
   double go_t_s_ = 0;
@@ -72,8 +70,6 @@ class Run {
   double last_progress_cm_ = 0;
   std::vector<double> tracking_;
   double signed_sum_ = 0;
-  double follow_time_s_ = 0;
-  double follow_start_s_ = -1, follow_start_progress_ = 0, follow_distance_cm_ = 0;
 };
 
 Run::Run(const TwinOptions& opt)
@@ -185,8 +181,8 @@ void Run::camera() {
       last_progress_cm_ = res_.progress_cm;
       last_progress_t_s_ = t;
     }
-    res_.modes.add(mode_of(ran_ ? state_ : "IDLE", on_curve(p.s_cm)), dt);
-    if (following(state_)) {
+    res_.modes.add(mode_of(ran_ ? state_ : lm::RunState::Idle, on_curve(p.s_cm)), dt);
+    if (lm::is_following(state_)) {
       tracking_.push_back(p.distance_cm);
       signed_sum_ += p.lateral_cm;
     }
@@ -201,12 +197,13 @@ void Run::camera() {
         o.met = true;
         o.met_t_s = t;
       }
-      if (!o.detected && (state_ == "DETECT" || state_ == "AVOID") && d.has_value() && d.value() < kDetectCm) {
+      const bool obstacle_state = state_ == lm::RunState::Detect || state_ == lm::RunState::Avoid;
+      if (!o.detected && obstacle_state && d.has_value() && d.value() < kDetectCm) {
         o.detected = true;
         o.detect_t_s = t;
       }
-      if (o.detected && o.avoid_t_s < 0 && state_ == "AVOID") o.avoid_t_s = t;
-      if (o.met && !o.avoided && state_ == "FOLLOW" && p.distance_cm < 3 &&
+      if (o.detected && o.avoid_t_s < 0 && state_ == lm::RunState::Avoid) o.avoid_t_s = t;
+      if (o.met && !o.avoided && state_ == lm::RunState::Follow && p.distance_cm < 3 &&
           p.s_cm > ob.at_cm + ob.depth_cm / 2 + 10) {
         o.avoided = o.detected && robot_.collisions() == 0;
         o.passed_t_s = t;
@@ -215,15 +212,15 @@ void Run::camera() {
   }
   if (opt_.keep_trace)
     res_.samples.push_back(Sample{t, robot_.pose().x_cm, robot_.pose().y_cm, robot_.pose().heading_rad, p.s_cm,
-                                  p.lateral_cm, ran_ ? state_ : "IDLE"});
+                                  p.lateral_cm, ran_ ? state_ : lm::RunState::Idle});
 }
 
 void Run::on_row(const TimedRow& r) {
   ++res_.telemetry_rows;
-  const std::string& s = r.row.state;
-  if (started_ && s != "IDLE") ran_ = true;
+  const lm::RunState s = r.row.state;
+  if (started_ && s != lm::RunState::Idle) ran_ = true;
   if (s != state_) {
-    if (s == "SEARCH") ++res_.line_lost_events;
+    if (s == lm::RunState::Search) ++res_.line_lost_events;
     if (started_) res_.states.push_back(StateChange{r.t_s, s});
     state_ = s;
   }
@@ -281,12 +278,12 @@ TwinResult Run::go() {
       res_.end_reason = "watchdog reset";
       break;
     }
-    if (ran_ && state_ == "IDLE") {
+    if (ran_ && state_ == lm::RunState::Idle) {
       res_.end_reason = "gave up (the firmware stopped: line not found)";
       break;
     }
     if (t - last_progress_t_s_ > kStuckS) {
-      res_.end_reason = "stuck (no progress for 30 s, state " + state_ + ")";
+      res_.end_reason = std::string("stuck (no progress for 30 s, state ") + lm::run_state_text(state_) + ")";
       break;
     }
     if (t - go_t_s_ > max_s) {
@@ -312,8 +309,9 @@ TwinResult Run::go() {
     const double until = i + 1 < res_.states.size() ? res_.states[i + 1].t_s : end_t;
     res_.state_time_s[res_.states[i].state] += until - res_.states[i].t_s;
   }
-  for (const char* s : {"FOLLOW", "DETECT", "AVOID", "RECOVER", "SEARCH"}) res_.state_time_s[s] += 0;
-  const double follow_s = res_.state_time_s["FOLLOW"] + res_.state_time_s["DETECT"];
+  for (uint8_t i = 0; i < lm::kStateCount; ++i)  // every FSM state listed, 0 if never entered
+    res_.state_time_s[lm::run_state(static_cast<lm::State>(i), true)] += 0;
+  const double follow_s = res_.state_time_s[lm::RunState::Follow] + res_.state_time_s[lm::RunState::Detect];
   res_.mean_speed_m_s = follow_s > 0 ? res_.progress_cm / 100.0 / res_.run_time_s : 0;
   res_.collisions = robot_.collisions();
   res_.resets = board_->mcu.resets();

@@ -20,11 +20,11 @@ std::vector<SerialLine> log_lines() {
       {0.02, "OK stream on"},
       {0.03, "# obstacle_mm=250"},
       {0.03, "# temp_c=20.0"},
-      {0.04, kTelemetryHeader},
+      {0.04, LM_TELEMETRY_HEADER},
       row(1.00, "none", "none", "IDLE"),
       row(1.05, "1166", "200", "FOLLOW"),        // 20.0 cm
       row(1.10, "-", "200", "FOLLOW"),           // no ping ended in this tick
-      row(1.15, "583;1166", "200", "FOLLOW"),    // two pings: 10 and 20 cm
+      row(1.15, "583;1166", "100;200", "FOLLOW"),  // two pings: 10 and 20 cm
       row(1.20, "none", "none", "FOLLOW"),       // nothing answered
       row(1.25, "stuck", "fault", "FOLLOW"),
       row(1.30, "2332", "400", "FOLLOW"),        // 40 cm
@@ -39,7 +39,7 @@ TEST(ExperimentFirmwareLog, ParsesParametersAndRows) {
   EXPECT_EQ(param_int(log, "missing", -5), -5);
   EXPECT_EQ(log.params.count("LineMaster 0.1.0 reset"), 0u);  // the banner is not a parameter
   ASSERT_EQ(log.rows.size(), 7u);
-  EXPECT_EQ(log.rows[0].row.state, "IDLE");
+  EXPECT_EQ(log.rows[0].row.state, lm::RunState::Idle);
   EXPECT_DOUBLE_EQ(log.rows[1].t_s, 1.05);
 }
 
@@ -55,6 +55,47 @@ TEST(ExperimentFirmwareLog, EveryPingWithTheFirmwaresDistance) {
   EXPECT_FALSE(p[4].ranged);  // stuck
   EXPECT_NEAR(p[5].distance_cm, 40.0, 0.05);
   EXPECT_DOUBLE_EQ(p[1].t_s, 1.15);
+}
+
+// The distance is the firmware's own (dist_mm), whatever the host would make
+// of the width: here a firmware that converts at another speed of sound.
+TEST(ExperimentFirmwareLog, DistanceIsTheFirmwaresNotTheHosts) {
+  const FirmwareLog log = parse_firmware_log({{0.04, LM_TELEMETRY_HEADER},
+                                              row(1.05, "1166", "213", "FOLLOW"),
+                                              row(1.10, "90", "<20", "FOLLOW"),
+                                              row(1.15, "23000", ">4000", "FOLLOW")});
+  const std::vector<PingReading> p = pings(log, 1.0, 2.0);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_TRUE(p[0].ranged);
+  EXPECT_DOUBLE_EQ(p[0].distance_cm, 21.3);
+  EXPECT_TRUE(p[1].ranged) << "too close is a range: the debounce counts it";
+  EXPECT_EQ(p[1].distance_cm, 0);
+  EXPECT_FALSE(p[2].ranged) << "beyond 4 m is no range";
+}
+
+// An older firmware printed one distance for several pings: the last ping
+// gets it, the others are not ranged.
+TEST(ExperimentFirmwareLog, OneDistanceForSeveralPingsGoesToTheLast) {
+  const FirmwareLog log = parse_firmware_log({{0.04, LM_TELEMETRY_HEADER}, row(1.05, "583;1166", "200", "FOLLOW")});
+  const std::vector<PingReading> p = pings(log, 1.0, 2.0);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_FALSE(p[0].ranged);
+  EXPECT_TRUE(p[1].ranged);
+  EXPECT_DOUBLE_EQ(p[1].distance_cm, 20.0);
+}
+
+// Columns by name: a firmware that prints them in another order (and one
+// more) is read from its own header.
+TEST(ExperimentFirmwareLog, RowsFollowTheHeaderItPrinted) {
+  const FirmwareLog log = parse_firmware_log({
+      {0.04, "state,t_ms,raw_l,raw_r,filt_l,filt_r,echo_us,dist_mm,seen,err,u,pwm_l,pwm_r,dir,vbat_mv"},
+      {1.05, "AVOID,1050,141,148,142,143,1166,200,1,0,0,150,150,BB,7400"},
+  });
+  ASSERT_EQ(log.rows.size(), 1u);
+  EXPECT_EQ(log.rows[0].row.state, lm::RunState::Avoid);
+  EXPECT_EQ(log.rows[0].row.t_ms, 1050u);
+  EXPECT_EQ(log.rows[0].row.dir, "BB");
+  EXPECT_DOUBLE_EQ(pings(log, 1.0, 2.0).at(0).distance_cm, 20.0);
 }
 
 TEST(ExperimentFirmwareLog, ReadingCorrectWithin2CmOr10Percent) {
@@ -85,12 +126,14 @@ TEST(ExperimentFirmwareLog, PingStatsAgainstTheTruth) {
 
 TEST(ExperimentFirmwareLog, FsmEventsOfAnEncounter) {
   using twin::StateChange;
-  const std::vector<StateChange> states = {{1.0, "FOLLOW"},  {3.0, "DETECT"}, {3.05, "FOLLOW"}, {3.2, "DETECT"},
-                                           {3.3, "AVOID"},   {6.2, "RECOVER"}, {8.0, "SEARCH"}, {8.5, "FOLLOW"}};
+  using lm::RunState;
+  const std::vector<StateChange> states = {{1.0, RunState::Follow}, {3.0, RunState::Detect},  {3.05, RunState::Follow},
+                                           {3.2, RunState::Detect}, {3.3, RunState::Avoid},   {6.2, RunState::Recover},
+                                           {8.0, RunState::Search}, {8.5, RunState::Follow}};
   FirmwareLog log;
   for (double t : {3.30, 3.35, 4.30, 4.35})
     log.rows.push_back(LoggedRow{t, TelemetryRow{}});
-  log.rows[0].row.state = log.rows[1].row.state = log.rows[2].row.state = log.rows[3].row.state = "AVOID";
+  log.rows[0].row.state = log.rows[1].row.state = log.rows[2].row.state = log.rows[3].row.state = RunState::Avoid;
   log.rows[0].row.dir = "BB";
   log.rows[1].row.dir = "BB";
   log.rows[2].row.dir = "RR";
@@ -109,7 +152,7 @@ TEST(ExperimentFirmwareLog, FsmEventsOfAnEncounter) {
 }
 
 TEST(ExperimentFirmwareLog, NothingHappened) {
-  const FsmEvents e = fsm_events({{1.0, "FOLLOW"}}, FirmwareLog{}, 1.0);
+  const FsmEvents e = fsm_events({{1.0, lm::RunState::Follow}}, FirmwareLog{}, 1.0);
   EXPECT_EQ(e.detect_s, -1);
   EXPECT_EQ(e.avoid_s, -1);
   EXPECT_EQ(e.reverse_s, -1);

@@ -13,7 +13,7 @@ using namespace lmsim::experiment;
 
 // A robot driving along +x at v cm/s from x0, lateral error e(t), sampled at 240 Hz.
 std::vector<twin::Sample> drive(double v_cm_s, double x0, double duration_s, double lateral_cm = 0,
-                                const std::string& state = "FOLLOW") {
+                                lm::RunState state = lm::RunState::Follow) {
   std::vector<twin::Sample> s;
   for (int i = 0; i <= static_cast<int>(duration_s * 240); ++i) {
     const double t = i / 240.0;
@@ -33,7 +33,7 @@ TEST(ExperimentTraceMeasures, StretchSpeed) {
 TEST(ExperimentTraceMeasures, WindowRmseOnlyWhileFollowing) {
   std::vector<twin::Sample> s = drive(40, 0, 4, 2.0);
   for (twin::Sample& f : s)
-    if (f.t_s > 2) f.state = "SEARCH";
+    if (f.t_s > 2) f.state = lm::RunState::Search;
   EXPECT_NEAR(window_rmse_cm(s, 0, 10), 2.0, 1e-12);
   EXPECT_EQ(window_rmse_cm(s, 3, 4), 0);
 }
@@ -46,7 +46,7 @@ TEST(ExperimentTraceMeasures, SonarTruthToABoxAhead) {
   };
   const Case cases[] = {{0, 0, 31}, {21, 0, 10}, {31, 0, 0}, {0, 3.14159, -1}, {0, 0.5, -1}};
   for (const Case& c : cases) {
-    const twin::Sample f{0, c.axle_x, 0, c.heading_rad, 0, 0, "FOLLOW"};
+    const twin::Sample f{0, c.axle_x, 0, c.heading_rad, 0, 0, lm::RunState::Follow};
     EXPECT_NEAR(sonar_truth_cm(f, box), c.truth, 1e-9) << c.axle_x << " " << c.heading_rad;
   }
   const std::vector<twin::Sample> s = drive(40, 0, 2);
@@ -63,10 +63,10 @@ TEST(ExperimentTraceMeasures, ChassisGapToTheBox) {
   const Case cases[] = {{0, 0, 0, 31},       {21, 0, 0, 10},         {31, 0, 0, 0},  {35, 0, 0, 0},
                         {50, 20, 0, 20 - 7.5 - 5}, {50, 0, 3.14159265358979, 0}};
   for (const Case& c : cases) {
-    const twin::Sample f{0, c.x, c.y, c.heading_rad, 0, 0, "AVOID"};
+    const twin::Sample f{0, c.x, c.y, c.heading_rad, 0, 0, lm::RunState::Avoid};
     EXPECT_NEAR(chassis_gap_cm(f, box), c.gap, 1e-6) << c.x << " " << c.y;
   }
-  EXPECT_EQ(chassis_gap_cm(twin::Sample{0, 0, 0, 0, 0, 0, "AVOID"}, {}), -1);
+  EXPECT_EQ(chassis_gap_cm(twin::Sample{0, 0, 0, 0, 0, 0, lm::RunState::Avoid}, {}), -1);
   EXPECT_NEAR(min_gap_cm(drive(40, 0, 2), box, 0, 0.5), 31 - 20, 1e-9);
   EXPECT_EQ(min_gap_cm(drive(40, 0, 2), box, 5, 6), -1);
 }

@@ -47,14 +47,14 @@ TEST(ExperimentTrialJson, RecordRoundTrips) {
   r.events.reacquired_via_search = true;
   r.oscillation.verdict = Verdict::Growing;
   r.oscillation.period_s = 0.47;
-  r.trace = {twin::Sample{0.5, 1, 2, 0.3, 4, -0.5, "AVOID"}};
+  r.trace = {twin::Sample{0.5, 1, 2, 0.3, 4, -0.5, lm::RunState::Avoid}};
   r.params = {{"kp", "100.000"}, {"line_mode", "weighted"}};
   const TrialRecord b = record_from_json(nlohmann::json::parse(record_to_json(r).dump()));
   EXPECT_EQ(record_to_json(b), record_to_json(r));
   EXPECT_EQ(b.error_mean_cm, r.error_mean_cm);
   EXPECT_EQ(b.oscillation.verdict, Verdict::Growing);
   ASSERT_EQ(b.trace.size(), 1u);
-  EXPECT_EQ(b.trace[0].state, "AVOID");
+  EXPECT_EQ(b.trace[0].state, lm::RunState::Avoid);
   EXPECT_EQ(b.params, r.params);
   EXPECT_THROW(record_from_json(nlohmann::json::object()), nlohmann::json::exception);
 }

@@ -20,12 +20,12 @@ TEST(Power, PaperDutyGivesTheWeightedCurrent) {
 
 TEST(Power, ModeOfState) {
   using lmsim::twin::Mode;
-  EXPECT_EQ(lmsim::twin::mode_of("FOLLOW", false), Mode::Straight);
-  EXPECT_EQ(lmsim::twin::mode_of("DETECT", true), Mode::Curve);
-  EXPECT_EQ(lmsim::twin::mode_of("AVOID", false), Mode::Avoid);
-  EXPECT_EQ(lmsim::twin::mode_of("RECOVER", false), Mode::Search);
-  EXPECT_EQ(lmsim::twin::mode_of("SEARCH", true), Mode::Search);
-  EXPECT_EQ(lmsim::twin::mode_of("IDLE", false), Mode::Idle);
+  EXPECT_EQ(lmsim::twin::mode_of(lm::RunState::Follow, false), Mode::Straight);
+  EXPECT_EQ(lmsim::twin::mode_of(lm::RunState::Detect, true), Mode::Curve);
+  EXPECT_EQ(lmsim::twin::mode_of(lm::RunState::Avoid, false), Mode::Avoid);
+  EXPECT_EQ(lmsim::twin::mode_of(lm::RunState::Recover, false), Mode::Search);
+  EXPECT_EQ(lmsim::twin::mode_of(lm::RunState::Search, true), Mode::Search);
+  EXPECT_EQ(lmsim::twin::mode_of(lm::RunState::Idle, false), Mode::Idle);
   EXPECT_EQ(lmsim::twin::ModeTimes{}.average_current_ma(), 0);
 }
 

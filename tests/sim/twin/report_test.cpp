@@ -39,7 +39,10 @@ TwinResult sample_result() {
   r.tracking.max = 2.347;
   r.tracking.rmse_about_zero = 0.553;
   r.tracking_signed_mean_cm = -0.125;
-  r.state_time_s = {{"FOLLOW", 38.04}, {"AVOID", 2.26}, {"RECOVER", 1.96}, {"IDLE", 3.0}};
+  r.state_time_s = {{lm::RunState::Follow, 38.04},
+                    {lm::RunState::Avoid, 2.26},
+                    {lm::RunState::Recover, 1.96},
+                    {lm::RunState::Idle, 3.0}};
   lmsim::twin::ObstacleReport a;
   a.at_cm = 700;
   a.met = a.detected = true;
@@ -186,7 +189,8 @@ class TwinReportFiles : public ::testing::Test {
 TEST_F(TwinReportFiles, WritesSummaryTelemetryAndPath) {
   TwinResult r = sample_result();
   r.serial = {{0.1, "# LineMaster"}, {0.2, "T,1,2,3"}};
-  r.samples = {{0.5, 10.123, -2.5, 0.12346, 10.5, -0.25, "FOLLOW"}, {0.75, 20, 0, -1, 20, 1.5, "AVOID"}};
+  r.samples = {{0.5, 10.123, -2.5, 0.12346, 10.5, -0.25, lm::RunState::Follow},
+               {0.75, 20, 0, -1, 20, 1.5, lm::RunState::Avoid}};
   lmsim::twin::write_twin_outputs(dir, r, "obstacle");  // false when matplotlib is missing: not ours to test
 
   std::ifstream summary(dir + "/summary.json");

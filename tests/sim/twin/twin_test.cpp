@@ -16,7 +16,7 @@ lmsim::twin::TwinOptions options(const std::string& track) {
   return o;
 }
 
-bool visited(const lmsim::twin::TwinResult& r, const std::string& state) {
+bool visited(const lmsim::twin::TwinResult& r, lm::RunState state) {
   return std::any_of(r.states.begin(), r.states.end(), [&](const auto& s) { return s.state == state; });
 }
 
@@ -30,8 +30,8 @@ TEST(Twin, DefaultConfigurationCompletesThePaperTrack) {
   EXPECT_TRUE(r.obstacles[0].detected);
   EXPECT_TRUE(r.obstacles[0].avoided) << "passed it without touching and followed the line again";
   EXPECT_EQ(r.collisions, 0);
-  EXPECT_TRUE(visited(r, "AVOID"));
-  EXPECT_TRUE(visited(r, "RECOVER"));
+  EXPECT_TRUE(visited(r, lm::RunState::Avoid));
+  EXPECT_TRUE(visited(r, lm::RunState::Recover));
   EXPECT_GT(r.avg_current_ma, 380);
   EXPECT_LT(r.avg_current_ma, 520);
   std::cout << "[ twin ] paper track: error mean " << r.tracking.mean << " max " << r.tracking.max << " cm, "
@@ -55,7 +55,7 @@ TEST(Twin, ObstacleIsDetectedAvoidedAndTheLineReacquired) {
   EXPECT_GT(o.passed_t_s, o.avoid_t_s);
   // The state sequence around it: DETECT, AVOID, RECOVER, then FOLLOW again.
   std::vector<std::string> seq;
-  for (const auto& s : r.states) seq.push_back(s.state);
+  for (const auto& s : r.states) seq.push_back(lm::run_state_text(s.state));
   auto it = std::find(seq.begin(), seq.end(), "DETECT");
   ASSERT_NE(it, seq.end());
   const std::vector<std::string> expect = {"DETECT", "AVOID", "RECOVER", "FOLLOW"};
@@ -70,10 +70,10 @@ TEST(Twin, StartedFarFromTheLineSearchesThenStopsCleanly) {
   o.start_lateral_cm = 30;
   const lmsim::twin::TwinResult r = lmsim::twin::run_twin(o);
   EXPECT_FALSE(r.completed);
-  EXPECT_TRUE(visited(r, "SEARCH"));
+  EXPECT_TRUE(visited(r, lm::RunState::Search));
   EXPECT_NE(r.end_reason.find("gave up"), std::string::npos) << r.end_reason;
   EXPECT_EQ(r.resets, 0);
-  EXPECT_GE(r.state_time_s.at("SEARCH"), 19.0);
+  EXPECT_GE(r.state_time_s.at(lm::RunState::Search), 19.0);
 }
 
 TEST(Twin, SameSeedSameRun) {

@@ -1,7 +1,8 @@
 // What the firmware printed during a trial, measured: its telemetry rows with
-// the simulated time each arrived, the parameters it dumped when streaming
-// started, every ping it reported (distance from the echo width, exactly as
-// the firmware converts it), and the state machine's events after `go`.
+// the simulated time each arrived (columns by name, from the header it
+// printed), the parameters it dumped when streaming started, every ping it
+// reported with the distance the firmware itself made of it (dist_mm), and the
+// state machine's events after `go`.
 //
 //   FirmwareLog log = parse_firmware_log(result.serial);
 //   int threshold_mm = param_int(log, "obstacle_mm", 200);
@@ -36,11 +37,13 @@ int param_int(const FirmwareLog& log, const std::string& name, int fallback);
 // One ping result as the firmware reported it.
 struct PingReading {
   double t_s;          // time of the row that carried it
-  bool ranged;         // a distance came back (Ok or too close)
-  double distance_cm;  // 0 unless ranged; < 2 cm reads as 0
+  bool ranged;         // a distance came back (mm, or "<20": too close)
+  double distance_cm;  // 0 unless ranged; too close reads as 0
 };
 
-// The pings carried by rows printed in (from_s, to_s].
+// The pings carried by rows printed in (from_s, to_s], each with its own
+// dist_mm entry. A row from an older firmware with one distance for several
+// pings gives that distance to its last ping; the others count as not ranged.
 std::vector<PingReading> pings(const FirmwareLog& log, double from_s, double to_s);
 
 // A reading is correct within 2 cm or 10 % of the truth, whichever is larger.

@@ -9,7 +9,8 @@
 //   double h = lmsim::twin::runtime_h(ma);     // 2200 mAh / ma
 #pragma once
 #include <array>
-#include <string>
+
+#include "contract/states.h"
 
 namespace lmsim::twin {
 
@@ -21,7 +22,7 @@ constexpr double kBatteryMah = 2200;
 const char* mode_name(Mode m);
 
 // The paper's modes for a firmware state on a stretch of track.
-Mode mode_of(const std::string& state, bool on_curve);
+Mode mode_of(lm::RunState state, bool on_curve);
 
 struct ModeTimes {
   std::array<double, kModes> s{};

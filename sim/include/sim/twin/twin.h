@@ -12,13 +12,14 @@
 //   o.elf = "build/avr/bin/linemaster.elf";
 //   o.track = "paper";
 //   lmsim::twin::TwinResult r = lmsim::twin::run_twin(o);
-//   r.completed, r.tracking.mean, r.state_time_s["AVOID"] ...
+//   r.completed, r.tracking.mean, r.state_time_s[lm::RunState::Avoid] ...
 #pragma once
 #include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "contract/states.h"
 #include "sim/parts/uart_link.h"
 #include "sim/stats.h"
 #include "sim/twin/power.h"
@@ -54,12 +55,12 @@ struct TwinOptions {
 
 struct Sample {  // one camera frame
   double t_s, x_cm, y_cm, heading_rad, s_cm, lateral_cm;
-  std::string state;
+  lm::RunState state;  // Idle before the firmware first left IDLE after `go`
 };
 
 struct StateChange {
   double t_s;
-  std::string state;
+  lm::RunState state;  // as the telemetry reported it
 };
 
 struct ObstacleReport {
@@ -76,10 +77,10 @@ struct TwinResult {
   double track_length_cm = 0, progress_cm = 0;
   double sim_time_s = 0, wall_time_s = 0, realtime_factor = 0;
   double run_time_s = 0;               // from `go` to the end
-  double mean_speed_m_s = 0;           // progress / time while following
+  double mean_speed_m_s = 0;           // progress / run_time_s (0 if it never reached FOLLOW/DETECT)
   stats::Summary tracking;             // |lateral| in cm while FOLLOW/DETECT, 240 Hz
   double tracking_signed_mean_cm = 0;
-  std::map<std::string, double> state_time_s;
+  std::map<lm::RunState, double> state_time_s;  // since `go`; the five FSM states always present
   std::vector<ObstacleReport> obstacles;
   int line_lost_events = 0;            // entries into SEARCH
   int collisions = 0;
