@@ -9,8 +9,11 @@
 #include "sim/ihex.h"
 
 extern "C" {
+#include <avr_adc.h>
 #include <avr_eeprom.h>
 #include <avr_extint.h>
+#include <avr_ioport.h>
+#include <avr_timer.h>
 #include <sim_avr.h>
 #include <sim_cycle_timers.h>
 #include <sim_elf.h>
@@ -136,6 +139,28 @@ void Mcu::notify_reset() {
 }
 
 uint64_t Mcu::cycle() const { return avr_->cycle; }
+
+namespace {
+
+std::string pin_text(lm::pins::Pin p) { return std::string("P") + p.port + std::to_string(p.bit); }
+
+}  // namespace
+
+avr_irq_t* Mcu::pin_irq(lm::pins::Pin p) {
+  if ((p.port != 'B' && p.port != 'C' && p.port != 'D') || p.bit > 7)
+    throw SimError(pin_text(p) + ": the ATmega328P has no such pin");
+  return avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ(p.port), IOPORT_IRQ_PIN0 + p.bit);
+}
+
+avr_irq_t* Mcu::adc_irq(lm::pins::Pin p) {
+  if (p.port != 'C' || p.bit > 7) throw SimError(pin_text(p) + ": not an analog input (A0..A7 are port C)");
+  return avr_io_getirq(avr_, AVR_IOCTL_ADC_GETIRQ, ADC_IRQ_ADC0 + lm::pins::adc_channel(p));
+}
+
+avr_irq_t* Mcu::timer1_pwm_irq(lm::pins::Pin p) {
+  if (!lm::pins::is_timer1_output(p)) throw SimError(pin_text(p) + ": not a Timer1 output (OC1A = PB1, OC1B = PB2)");
+  return avr_io_getirq(avr_, AVR_IOCTL_TIMER_GETIRQ('1'), TIMER_IRQ_OUT_PWM0 + lm::pins::timer1_output(p));
+}
 
 void Mcu::run_until(uint64_t target) {
   while (avr_->cycle < target) {

@@ -1,5 +1,5 @@
-// sim/src/vcd.cpp: which pins the recorder wires to which trace names, and the
-// file it leaves. No firmware: a blank chip spins on one `rjmp .-2` while the
+// sim/src/vcd.cpp: which pins the recorder wires to which trace names (from
+// the pin map, contract/pins.h), and the file it leaves. No firmware: a blank chip spins on one `rjmp .-2` while the
 // test raises the pins' IRQs itself, so every value change is known.
 #include "sim/vcd.h"
 
@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "sim/error.h"
-#include "sim/ihex_write.h"
 #include "sim/mcu.h"
+#include "spin_chip.h"
 
 extern "C" {
 #include <avr_ioport.h>
@@ -79,15 +79,7 @@ class VcdRecorderTest : public ::testing::Test {
  protected:
   VcdRecorderTest()
       : path(testing::TempDir() + "/vcd_test_" + std::to_string(getpid()) + ".vcd"), mcu(lmsim::Mcu::Erased{}) {
-    // Flash: rjmp .-2 at address 0, so time passes without any pin moving.
-    const std::string hex = testing::TempDir() + "/vcd_test_" + std::to_string(getpid()) + ".hex";
-    const uint8_t loop[2] = {0xFF, 0xCF};
-    {
-      std::ofstream f(hex);
-      lmsim::write_ihex(f, loop, sizeof loop);
-    }
-    mcu.load_hex(hex);
-    std::remove(hex.c_str());
+    lmsim::test::load_program(mcu, lmsim::test::kSpin);  // time passes without any pin moving
   }
   ~VcdRecorderTest() override { std::remove(path.c_str()); }
 
@@ -107,15 +99,16 @@ class VcdRecorderTest : public ::testing::Test {
   uint64_t start = 0;
 };
 
-TEST_F(VcdRecorderTest, HeaderDeclaresTheNineSignalsAsUnknown) {
+// Every port B/D pin of kPinTable but USART0's, in the table's order.
+TEST_F(VcdRecorderTest, HeaderDeclaresTheTenSignalsAsUnknown) {
   { lmsim::VcdRecorder vcd(mcu, path); }
   const Vcd v = parse(path);
   ASSERT_FALSE(v.header.empty());
   EXPECT_EQ(v.header.front(), "$timescale 10ns $end");
   EXPECT_EQ(v.header.back(), "$enddefinitions $end");
   const std::vector<std::pair<int, std::string>> want = {
-      {1, "TRIG_D2"}, {1, "ECHO_D3"}, {1, "IN1_D4"},   {1, "IN2_D5"},      {1, "IN3_D6"},
-      {1, "IN4_D7"},  {1, "BUSY_D13"}, {8, "ENA_D9_duty"}, {8, "ENB_D10_duty"}};
+      {1, "TRIG_D2"}, {1, "ECHO_D3"},       {1, "IN1_D4"},        {1, "IN2_D5"},    {1, "IN3_D6"},
+      {1, "IN4_D7"},  {8, "ENA_D9_duty"}, {8, "ENB_D10_duty"}, {1, "BUTTON_D8"}, {1, "LED_D13"}};
   std::vector<std::pair<int, std::string>> got;
   for (const std::string& l : v.header) {
     std::istringstream in(l);
@@ -146,7 +139,7 @@ TEST_F(VcdRecorderTest, ValueChangesInTimeOrderUnderTheirPinsNames) {
     const Step steps[] = {
         {pin('D', 2), 1, "TRIG_D2", "1"},  {pin('D', 3), 1, "ECHO_D3", "1"},   {pin('D', 2), 0, "TRIG_D2", "0"},
         {pin('D', 4), 1, "IN1_D4", "1"},   {pin('D', 5), 1, "IN2_D5", "1"},    {pin('D', 6), 1, "IN3_D6", "1"},
-        {pin('D', 7), 1, "IN4_D7", "1"},   {pin('B', 5), 1, "BUSY_D13", "1"},
+        {pin('D', 7), 1, "IN4_D7", "1"},   {pin('B', 5), 1, "LED_D13", "1"},    {pin('B', 0), 1, "BUTTON_D8", "1"},
         {pwm(0), 0x80, "ENA_D9_duty", "10000000"},  {pwm(1), 0x3C, "ENB_D10_duty", "00111100"},
         {pin('D', 3), 0, "ECHO_D3", "0"},
     };
@@ -158,7 +151,7 @@ TEST_F(VcdRecorderTest, ValueChangesInTimeOrderUnderTheirPinsNames) {
     }
     mcu.run_for_us(3000);  // past a few 1 ms flush periods
     raise(pin('B', 5), 0);
-    want.push_back({now(), "BUSY_D13", "0"});
+    want.push_back({now(), "LED_D13", "0"});
   }
   const Vcd v = parse(path);
   ASSERT_EQ(v.changes.size(), want.size());

@@ -1,6 +1,13 @@
-// The simulated LineMaster board: the MCU with every part wired as on the
-// robot (IR sensors on A0/A1, HC-SR04 on D2/D3, L298N on D4-D7/D9/D10, USB
-// serial, busy LED on D13, push-button on D8), plus helpers to talk to the firmware.
+// The simulated LineMaster board, as a simavr board file: the MCU and every
+// part, wired pin for pin from the pin map (contract/pins.h, docs/wiring.md).
+// The parts only name their own IRQ lines; the board alone connects them:
+//   IR sensors (TCRT5000)  left, right  -> ADC inputs of A0, A1
+//   HC-SR04                TRIG <- D2, ECHO -> D3
+//   L298N                  IN1..IN4 <- D4..D7, ENA/ENB <- Timer1 OC1A (D9) / OC1B (D10) duty
+//   push-button            -> D8
+//   busy LED watcher       <- D13
+//   USB serial             USART0 (UartLink)
+// plus helpers to talk to the firmware.
 //
 //   lmsim::Board b(elf);
 //   b.boot();
@@ -13,6 +20,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/mcu.h"
@@ -24,6 +32,8 @@
 #include "sim/parts/uart_link.h"
 #include "sim/telemetry_csv.h"
 
+struct avr_irq_t;
+
 namespace lmsim {
 
 struct TimedRow {
@@ -34,6 +44,12 @@ struct TimedRow {
 class Board {
  public:
   explicit Board(const std::string& elf_path, Hcsr04::ResponseFn sonar = nullptr);
+  // An erased chip with every part wired: for tests that drive the pins
+  // themselves (load a program with mcu.load_hex() first).
+  explicit Board(Mcu::Erased, Hcsr04::ResponseFn sonar = nullptr);
+  ~Board();
+  Board(const Board&) = delete;
+  Board& operator=(const Board&) = delete;
 
   void run_ms(double ms) { mcu.run_for_us(static_cast<uint64_t>(ms * 1000)); }
   // Runs until the firmware has printed its boot lines (throws after timeout).
@@ -68,8 +84,12 @@ class Board {
  private:
   bool wait_for_line(const std::function<bool(const std::string&)>& match, double timeout_ms, size_t from,
                      std::string* line);
+  void wire();
+  void connect(avr_irq_t* from, avr_irq_t* to);
   void on_line(const SerialLine& l);
+  static void hold_button_level(avr_irq_t* irq, uint32_t value, void* self);
 
+  std::vector<std::pair<avr_irq_t*, avr_irq_t*>> wires_;
   TelemetryLayout layout_;
   std::string header_error_;  // the last header lacked a column: why
   std::vector<TimedRow> rows_;

@@ -4,12 +4,14 @@
 // host allows: the sleep callback never waits for wall time (simavr's default
 // would), and idle sleep jumps straight to the next timer event. Parts attach
 // to avr() through IRQs; on_reset() callbacks let them re-arm their cycle
-// timers, which simavr clears on every reset.
+// timers, which simavr clears on every reset. pin_irq() and friends find the
+// IRQ behind a pin of the map (contract/pins.h), for the board file.
 //
 //   lmsim::Mcu mcu("build/avr/bin/linemaster.elf");
 //   lmsim::UartLink uart(mcu);
 //   mcu.run_for_us(500000);
 //   uart.send("status");
+//   avr_irq_t* trig = mcu.pin_irq(lm::pins::kSonarTrig);   // PD2's level
 #pragma once
 #include <stdint.h>
 
@@ -17,7 +19,10 @@
 #include <string>
 #include <vector>
 
+#include "contract/pins.h"
+
 struct avr_t;
+struct avr_irq_t;
 
 namespace lmsim {
 
@@ -37,6 +42,11 @@ class Mcu {
   Mcu& operator=(const Mcu&) = delete;
 
   avr_t* avr() { return avr_; }
+
+  // The IRQs behind a pin of the map. Throw SimError for a pin that has no such IRQ.
+  avr_irq_t* pin_irq(lm::pins::Pin p);          // the pin's level (port B, C or D)
+  avr_irq_t* adc_irq(lm::pins::Pin p);          // the ADC input of an analog pin (port C), millivolts
+  avr_irq_t* timer1_pwm_irq(lm::pins::Pin p);   // OC1A/OC1B's duty (OCR1x); simavr never toggles the pin
   uint64_t cycle() const;
   uint64_t time_us() const { return cycle() / (kFrequencyHz / 1000000); }
   double time_s() const { return static_cast<double>(cycle()) / kFrequencyHz; }

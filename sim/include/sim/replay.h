@@ -24,10 +24,10 @@
 #include <string>
 #include <vector>
 
-#include "sim/parts/l298n.h"
 #include "sim/parts/uart_link.h"
 #include "sim/telemetry_csv.h"
 #include "sim/waveform.h"
+#include "sim/wheel_command.h"
 
 namespace lmsim {
 

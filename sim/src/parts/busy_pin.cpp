@@ -3,17 +3,25 @@
 #include "sim/mcu.h"
 
 extern "C" {
-#include <avr_ioport.h>
 #include <sim_avr.h>
 #include <sim_irq.h>
 }
 
 namespace lmsim {
+namespace {
+
+const char* kIrqNames[BusyPin::kIrqCount] = {"<busy.led"};
+
+}  // namespace
 
 BusyPin::BusyPin(Mcu& mcu) : mcu_(mcu) {
-  pin_ = avr_io_getirq(mcu.avr(), AVR_IOCTL_IOPORT_GETIRQ('B'), IOPORT_IRQ_PIN5);
-  avr_irq_register_notify(pin_, &BusyPin::on_pin, this);
+  irq_ = avr_alloc_irq(&mcu.avr()->irq_pool, 0, kIrqCount, kIrqNames);
+  avr_irq_register_notify(irq_ + Led, &BusyPin::on_pin, this);
 }
+
+BusyPin::~BusyPin() { avr_free_irq(irq_, kIrqCount); }
+
+avr_irq_t* BusyPin::irq(Irq which) const { return irq_ + which; }
 
 void BusyPin::on_pin(avr_irq_t* /*irq*/, uint32_t value, void* self) {
   auto* p = static_cast<BusyPin*>(self);

@@ -5,13 +5,17 @@
 #include "sim/mcu.h"
 
 extern "C" {
-#include <avr_ioport.h>
 #include <sim_avr.h>
 #include <sim_cycle_timers.h>
 #include <sim_irq.h>
 }
 
 namespace lmsim {
+namespace {
+
+const char* kIrqNames[Hcsr04::kIrqCount] = {"<hcsr04.trig", ">hcsr04.echo"};
+
+}  // namespace
 
 double Hcsr04::speed_of_sound_m_s(double t) { return 331.3 * std::sqrt(1.0 + t / 273.15); }
 
@@ -27,10 +31,8 @@ Hcsr04::Hcsr04(Mcu& mcu, DistanceFn distance_cm)
       })) {}
 
 Hcsr04::Hcsr04(Mcu& mcu, ResponseFn response) : mcu_(mcu), response_(std::move(response)) {
-  avr_t* avr = mcu.avr();
-  trig_ = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('D'), IOPORT_IRQ_PIN2);
-  echo_ = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('D'), IOPORT_IRQ_PIN3);
-  avr_irq_register_notify(trig_, &Hcsr04::on_trig, this);
+  irq_ = avr_alloc_irq(&mcu.avr()->irq_pool, 0, kIrqCount, kIrqNames);
+  avr_irq_register_notify(irq_ + Trig, &Hcsr04::on_trig, this);
   mcu.on_reset([this] {
     // The module is powered separately from the MCU: a reset does not clear a
     // stuck line, but pending timers are gone, so an echo in flight ends now.
@@ -39,6 +41,10 @@ Hcsr04::Hcsr04(Mcu& mcu, ResponseFn response) : mcu_(mcu), response_(std::move(r
     else set_echo(echo_high_);
   });
 }
+
+Hcsr04::~Hcsr04() { avr_free_irq(irq_, kIrqCount); }
+
+avr_irq_t* Hcsr04::irq(Irq which) const { return irq_ + which; }
 
 void Hcsr04::set_stuck(bool stuck) {
   if (stuck) {
@@ -53,7 +59,7 @@ void Hcsr04::set_stuck(bool stuck) {
 
 void Hcsr04::set_echo(bool high) {
   echo_high_ = high;
-  avr_raise_irq(echo_, high ? 1 : 0);
+  avr_raise_irq(irq_ + Echo, high ? 1 : 0);
 }
 
 void Hcsr04::on_trig(avr_irq_t* /*irq*/, uint32_t value, void* self) {

@@ -3,23 +3,21 @@
 #include "sim/mcu.h"
 
 extern "C" {
-#include <avr_ioport.h>
-#include <avr_timer.h>
 #include <sim_avr.h>
 #include <sim_irq.h>
 }
 
 namespace lmsim {
+namespace {
+
+const char* kIrqNames[L298n::kIrqCount] = {"<l298n.in1", "<l298n.in2", "<l298n.in3",
+                                           "<l298n.in4", "8<l298n.ena", "8<l298n.enb"};
+
+}  // namespace
 
 L298n::L298n(Mcu& mcu) : mcu_(mcu) {
-  avr_t* avr = mcu.avr();
-  pwm_[0] = avr_io_getirq(avr, AVR_IOCTL_TIMER_GETIRQ('1'), TIMER_IRQ_OUT_PWM0);
-  pwm_[1] = avr_io_getirq(avr, AVR_IOCTL_TIMER_GETIRQ('1'), TIMER_IRQ_OUT_PWM1);
-  for (int i = 0; i < 2; ++i) avr_irq_register_notify(pwm_[i], &L298n::on_pwm, this);
-  for (int i = 0; i < 4; ++i) {
-    pin_[i] = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('D'), IOPORT_IRQ_PIN4 + i);
-    avr_irq_register_notify(pin_[i], &L298n::on_pin, this);
-  }
+  irq_ = avr_alloc_irq(&mcu.avr()->irq_pool, 0, kIrqCount, kIrqNames);
+  for (int i = 0; i < kIrqCount; ++i) avr_irq_register_notify(irq_ + i, &L298n::on_input, this);
   mcu.on_reset([this] {  // all outputs float low at reset: the bridge lets go
     duty_[0] = duty_[1] = 0;
     inputs_ = 0;
@@ -27,20 +25,19 @@ L298n::L298n(Mcu& mcu) : mcu_(mcu) {
   });
 }
 
-void L298n::on_pwm(avr_irq_t* irq, uint32_t value, void* self) {
-  auto* p = static_cast<L298n*>(self);
-  const int side = irq == p->pwm_[0] ? 0 : 1;
-  p->duty_[side] = static_cast<uint8_t>(value > 255 ? 255 : value);
-  p->changed();
-}
+L298n::~L298n() { avr_free_irq(irq_, kIrqCount); }
 
-void L298n::on_pin(avr_irq_t* irq, uint32_t value, void* self) {
+avr_irq_t* L298n::irq(Irq which) const { return irq_ + which; }
+
+void L298n::on_input(avr_irq_t* irq, uint32_t value, void* self) {
   auto* p = static_cast<L298n*>(self);
-  for (int i = 0; i < 4; ++i) {
-    if (irq == p->pin_[i]) {
-      if (value) p->inputs_ = static_cast<uint8_t>(p->inputs_ | (1 << i));
-      else p->inputs_ = static_cast<uint8_t>(p->inputs_ & ~(1 << i));
-    }
+  const uint32_t which = irq->irq;
+  if (which == EnA || which == EnB) {
+    p->duty_[which - EnA] = static_cast<uint8_t>(value > 255 ? 255 : value);
+  } else if (value) {
+    p->inputs_ = static_cast<uint8_t>(p->inputs_ | (1 << which));
+  } else {
+    p->inputs_ = static_cast<uint8_t>(p->inputs_ & ~(1 << which));
   }
   p->changed();
 }

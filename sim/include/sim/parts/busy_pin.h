@@ -1,5 +1,7 @@
-// Watches the busy LED (D13 = PB5), which the firmware holds high while it
-// works on a control tick, and turns its edges into cycles of work per tick.
+// A watcher of the busy LED as a simavr part: one input line, which the board
+// file (sim/src/board.cpp) wires to D13. The firmware holds the LED high while
+// it works on a control tick; the part turns the line's edges into cycles of
+// work per tick.
 // A tick's work may come in several high pulses (the firmware sleeps while the
 // ADC converts); pulses closer than kGapUs belong to the same tick.
 //
@@ -24,8 +26,16 @@ struct WorkStats {
 
 class BusyPin {
  public:
+  // The part's IRQ: "<busy.led".
+  enum Irq { Led = 0, kIrqCount };
   static constexpr uint32_t kGapUs = 3000;
+
   explicit BusyPin(Mcu& mcu);
+  ~BusyPin();
+  BusyPin(const BusyPin&) = delete;
+  BusyPin& operator=(const BusyPin&) = delete;
+
+  avr_irq_t* irq(Irq which = Led) const;
   WorkStats stats() const;  // completed ticks (the one in progress is not counted)
   void reset_stats();
 
@@ -33,7 +43,7 @@ class BusyPin {
   static void on_pin(avr_irq_t* irq, uint32_t value, void* self);
 
   Mcu& mcu_;
-  avr_irq_t* pin_ = nullptr;
+  avr_irq_t* irq_ = nullptr;
   bool high_ = false;
   uint64_t rise_ = 0;
   uint64_t last_fall_ = 0;

@@ -1,12 +1,11 @@
-// The optional push-button: a switch from D8 (PB0) to GND. The firmware turns
-// on PB0's pull-up, so a released button reads 1. simavr 1.6 reads an input
-// pin nobody drives as 0 until the firmware writes PORTB (its pull-up model),
-// and again after every reset, so the part drives the pin itself: 1 released,
-// 0 pressed, at start and after each reset, and sets the port's "external"
-// level so the firmware's own PORTB writes (the busy LED, every tick) keep it.
+// The optional push-button as a simavr part: a switch to GND on one output
+// line, 1 released (the firmware's pull-up), 0 pressed. The board file
+// (sim/src/board.cpp) wires it to D8. The MCU forgets a driven level at reset
+// (simavr clears PINx, and a pin's IRQ ignores a repeat of its last value), so
+// the part drives its line again after every reset, the other level first.
 //
 //   lmsim::Button button(mcu);   // released
-//   button.set_down(true);      // pressed: D8 reads 0
+//   button.set_down(true);      // pressed: the line goes to 0
 #pragma once
 
 struct avr_irq_t;
@@ -17,15 +16,22 @@ class Mcu;
 
 class Button {
  public:
+  // The part's IRQ: ">button.out".
+  enum Irq { Out = 0, kIrqCount };
+
   explicit Button(Mcu& mcu);
+  ~Button();
+  Button(const Button&) = delete;
+  Button& operator=(const Button&) = delete;
+
+  avr_irq_t* irq(Irq which = Out) const;
   void set_down(bool down);
   bool down() const { return down_; }
 
  private:
   void drive();
 
-  Mcu& mcu_;
-  avr_irq_t* pin_ = nullptr;
+  avr_irq_t* irq_ = nullptr;
   bool down_ = false;
 };
 

@@ -1,11 +1,14 @@
-// HC-SR04 on TRIG = PD2 and ECHO = PD3. A TRIG pulse of at least 10 us starts
-// a ping; ECHO rises after the module's burst delay (kEchoDelayUs) and stays
-// high for the round trip 2 d / v(T), or for kNoEchoUs when nothing answers.
-// Triggers while ECHO is high are ignored, as by the module.
+// The HC-SR04 as a simavr part: an input line TRIG and an output line ECHO,
+// wired to the MCU by the board file (sim/src/board.cpp). A TRIG pulse of at
+// least 10 us starts a ping; ECHO rises after the module's burst delay
+// (kEchoDelayUs) and stays high for the round trip 2 d / v(T), or for
+// kNoEchoUs when nothing answers. Triggers while ECHO is high are ignored, as
+// by the module.
 // Fault modes: NeverAnswers (ECHO never rises), StuckHigh (ECHO rises and never
 // falls, like clones that need a power cycle); false echoes at a given rate.
 //
 //   lmsim::Hcsr04 sonar(mcu, [&] { return std::optional<double>(35.0); });  // 35 cm
+//   sonar.irq(lmsim::Hcsr04::Echo);   // the board wires it to ECHO's pin
 //   sonar.set_fault(lmsim::Hcsr04::Fault::StuckHigh);
 #pragma once
 #include <stdint.h>
@@ -22,6 +25,8 @@ class Mcu;
 
 class Hcsr04 {
  public:
+  // The part's IRQs: "<hcsr04.trig", ">hcsr04.echo".
+  enum Irq { Trig = 0, Echo, kIrqCount };
   enum class Fault { None, NeverAnswers, StuckHigh };
   using DistanceFn = std::function<std::optional<double>()>;  // cm to the target, or none
 
@@ -38,6 +43,11 @@ class Hcsr04 {
 
   Hcsr04(Mcu& mcu, DistanceFn distance_cm);
   Hcsr04(Mcu& mcu, ResponseFn response);
+  ~Hcsr04();
+  Hcsr04(const Hcsr04&) = delete;
+  Hcsr04& operator=(const Hcsr04&) = delete;
+
+  avr_irq_t* irq(Irq which) const;
   void set_fault(Fault f) { fault_ = f; }
   // Holds ECHO high now (true), or releases a stuck line (false).
   void set_stuck(bool stuck);
@@ -61,8 +71,7 @@ class Hcsr04 {
 
   Mcu& mcu_;
   ResponseFn response_;
-  avr_irq_t* trig_ = nullptr;
-  avr_irq_t* echo_ = nullptr;
+  avr_irq_t* irq_ = nullptr;
   Fault fault_ = Fault::None;
   double temperature_c_ = 20.0;
   double false_rate_ = 0.0;

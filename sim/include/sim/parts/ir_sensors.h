@@ -1,6 +1,8 @@
-// The two TCRT5000 outputs as seen by the ADC: millivolts on A0 (left) and A1
-// (right), answered on every conversion the firmware starts
-// (ADC_IRQ_OUT_TRIGGER -> ADC_IRQ_ADCn, with vcc = avcc = aref = 5000 mV).
+// The two TCRT5000 modules as a simavr part: two analog output lines carrying
+// millivolts (left, right), which the board file (sim/src/board.cpp) wires to
+// the ADC inputs of A0 and A1. simavr's ADC keeps the last millivolts raised
+// on each input and converts them whenever the firmware asks (vcc = avcc =
+// aref = 5000 mV), so a new level holds until the next set_mv().
 //
 //   lmsim::IrSensors ir(mcu);
 //   ir.set_mv(700, 3900);   // left on white, right on black
@@ -15,21 +17,22 @@ class Mcu;
 
 class IrSensors {
  public:
+  // The part's IRQs: "16>tcrt5000.left_mv", "16>tcrt5000.right_mv".
+  enum Irq { Left = 0, Right, kIrqCount };
+
   explicit IrSensors(Mcu& mcu);
-  void set_mv(uint16_t left_mv, uint16_t right_mv);
-  uint16_t left_mv() const { return mv_[0]; }
-  uint16_t right_mv() const { return mv_[1]; }
-  uint64_t conversions() const { return conversions_; }
+  ~IrSensors();
+  IrSensors(const IrSensors&) = delete;
+  IrSensors& operator=(const IrSensors&) = delete;
+
+  avr_irq_t* irq(Irq which) const;
+  void set_mv(uint16_t left_mv, uint16_t right_mv);  // clamped to 5000
+  uint16_t left_mv() const { return mv_[Left]; }
+  uint16_t right_mv() const { return mv_[Right]; }
 
  private:
-  static void on_trigger(avr_irq_t* irq, uint32_t value, void* self);
-  void raise(uint8_t channel);
-
-  Mcu& mcu_;
-  avr_irq_t* trigger_ = nullptr;
-  avr_irq_t* channel_[2] = {nullptr, nullptr};
-  uint16_t mv_[2] = {0, 0};
-  uint64_t conversions_ = 0;
+  avr_irq_t* irq_ = nullptr;
+  uint16_t mv_[kIrqCount] = {0, 0};
 };
 
 // Millivolts for an ADC count at 5 V that the ADC turns back into exactly that

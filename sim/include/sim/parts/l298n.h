@@ -1,14 +1,18 @@
-// L298N inputs as the firmware drives them: ENA/ENB duty from Timer1's PWM
-// IRQs (OCR1A = D9 left, OCR1B = D10 right; fast PWM only, see docs/timers.md)
-// and IN1-IN4 from PD4-PD7. Per side: duty > 0 with IN1 != IN2 drives
-// (+ forward, - reverse), duty > 0 with IN1 == IN2 brakes, duty 0 coasts.
+// The L298N dual H-bridge as a simavr part: six input lines, IN1-IN4 (levels)
+// and ENA/ENB (PWM duty 0..255, as simavr's timer reports it), wired to the
+// MCU by the board file (sim/src/board.cpp). Per side: duty > 0 with
+// IN1 != IN2 drives (+ forward, - reverse), duty > 0 with IN1 == IN2 brakes,
+// duty 0 coasts.
 //
 //   lmsim::L298n bridge(mcu);
+//   avr_connect_irq(mcu.pin_irq(lm::pins::kLeftIn1), bridge.irq(lmsim::L298n::In1));   // the board does this
 //   lmsim::WheelCommand c = bridge.command();   // c.left = -255..255
 #pragma once
 #include <stdint.h>
 
 #include <functional>
+
+#include "sim/wheel_command.h"
 
 struct avr_irq_t;
 
@@ -16,19 +20,17 @@ namespace lmsim {
 
 class Mcu;
 
-struct WheelCommand {
-  int left = 0;   // -255..255
-  int right = 0;
-  bool brake_left = false;
-  bool brake_right = false;
-  bool operator==(const WheelCommand& o) const {
-    return left == o.left && right == o.right && brake_left == o.brake_left && brake_right == o.brake_right;
-  }
-};
-
 class L298n {
  public:
+  // The part's IRQs: "<l298n.in1" .. "<l298n.in4", "8<l298n.ena", "8<l298n.enb".
+  enum Irq { In1 = 0, In2, In3, In4, EnA, EnB, kIrqCount };
+
   explicit L298n(Mcu& mcu);
+  ~L298n();
+  L298n(const L298n&) = delete;
+  L298n& operator=(const L298n&) = delete;
+
+  avr_irq_t* irq(Irq which) const;
   WheelCommand command() const;
   uint8_t duty_left() const { return duty_[0]; }
   uint8_t duty_right() const { return duty_[1]; }
@@ -37,13 +39,11 @@ class L298n {
   void on_change(std::function<void(uint64_t cycle, const WheelCommand&)> f) { on_change_ = std::move(f); }
 
  private:
-  static void on_pwm(avr_irq_t* irq, uint32_t value, void* self);
-  static void on_pin(avr_irq_t* irq, uint32_t value, void* self);
+  static void on_input(avr_irq_t* irq, uint32_t value, void* self);
   void changed();
 
   Mcu& mcu_;
-  avr_irq_t* pwm_[2] = {nullptr, nullptr};
-  avr_irq_t* pin_[4] = {nullptr, nullptr, nullptr, nullptr};
+  avr_irq_t* irq_ = nullptr;
   uint8_t duty_[2] = {0, 0};
   uint8_t inputs_ = 0;
   WheelCommand last_{};

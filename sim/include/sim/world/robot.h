@@ -21,7 +21,7 @@
 #include <random>
 #include <vector>
 
-#include "sim/parts/l298n.h"
+#include "sim/wheel_command.h"
 #include "sim/world/geometry.h"
 #include "sim/world/motor_model.h"
 #include "sim/world/obstacle.h"
