@@ -10,17 +10,20 @@ find_package(nlohmann_json REQUIRED)
 file(GLOB_RECURSE LM_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB LM_SIM_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
 
-function(lm_add_sim name app core)
+# The simulator knows the firmware by its ELF and by the contract (pins, state
+# names, telemetry columns); from core/ it takes only the models it applies on
+# purpose (sim/README.md), so it links no firmware/ code.
+function(lm_add_sim name core)
   add_library(${name} STATIC ${LM_SIM_SOURCES})
   target_include_directories(${name} PUBLIC include)
-  target_link_libraries(${name} PUBLIC PkgConfig::SIMAVR ${LM_LIBELF} nlohmann_json::nlohmann_json ${app} ${core}
+  target_link_libraries(${name} PUBLIC PkgConfig::SIMAVR ${LM_LIBELF} nlohmann_json::nlohmann_json lm_contract ${core}
                                 PRIVATE lm_warnings)
   target_compile_definitions(${name} PUBLIC LM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-lm_add_sim(lm_sim lm_app lm_core)
+lm_add_sim(lm_sim lm_core)
 target_compile_options(lm_sim PRIVATE -O2)
-lm_add_sim(lm_sim_sanitized lm_app_sanitized lm_core_sanitized)
+lm_add_sim(lm_sim_sanitized lm_core_sanitized)
 target_link_libraries(lm_sim_sanitized PUBLIC lm_sanitize)
 
 add_executable(lmsim ${LM_SIM_TOOL_SOURCES})

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "sim/board.h"
@@ -14,10 +16,18 @@ namespace {
 
 constexpr uint16_t kWhiteMv = 700;
 constexpr uint16_t kEdgeMv = 1700;
-constexpr uint8_t kStackPaint = 0xC5;  // hal/system.h
 
 double wall_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// "stack=N" in the firmware's `status` reply: painted bytes it never touched.
+std::optional<uint32_t> status_stack_unused(const std::string& status) {
+  const size_t at = status.find(" stack=");
+  if (at == std::string::npos) return std::nullopt;
+  const char* digits = status.c_str() + at + 7;
+  if (*digits < '0' || *digits > '9') return std::nullopt;
+  return static_cast<uint32_t>(std::strtoul(digits, nullptr, 10));
 }
 
 }  // namespace
@@ -101,16 +111,18 @@ BenchReport run_bench(const BenchOptions& opt) {
   r.latency_floor_ms = opt.ping_ms == r.tick_ms ? r.samples_to_avoid * r.tick_ms + 1.1
                                                 : (r.samples_to_avoid - 1) * opt.ping_ms + echo_ms + 1.1;
 
-  // Memory: painted SRAM from the end of .bss up to the deepest stack use.
+  // Memory: the firmware counts the painted SRAM between the end of .bss and
+  // the deepest stack use itself (`status` stack=N); the ELF's __heap_start says
+  // where .bss ends. Taking the count from the firmware, not from the SRAM with
+  // a copy of its paint byte, keeps the bench right if the paint ever changes.
   r.firmware_status = b.command("status");
   const std::optional<uint32_t> heap = elf_symbol(opt.elf, "__heap_start");
-  if (heap) {
+  const std::optional<uint32_t> unused = status_stack_unused(r.firmware_status);
+  if (heap && unused) {
     const uint32_t start = *heap & 0xFFFF;  // data-space address (the ELF adds 0x800000)
-    uint32_t unused = 0;
-    for (uint32_t a = start; a <= b.mcu.ram_end() && b.mcu.sram(static_cast<uint16_t>(a)) == kStackPaint; ++a) ++unused;
     r.static_ram_bytes = start - 0x100;
-    r.stack_used_bytes = (b.mcu.ram_end() + 1 - start) - unused;
-    r.free_ram_bytes = unused;
+    r.stack_used_bytes = (b.mcu.ram_end() + 1 - start) - *unused;
+    r.free_ram_bytes = *unused;
   }
   return r;
 }

@@ -5,7 +5,13 @@
 //   lmsim experiment NAME    the paper's evaluation, many trials
 //   lmsim tune               Ziegler-Nichols on the twin
 //   lmsim board              a simulated Nano on a pty, for avrdude
-// Exit status: 0 success, 1 the run failed its expectation, 2 bad input.
+// Exit status:
+//   0  done (also --help; a twin run that does not finish the track is a result, not a failure)
+//   1  replay --expect-match found a decision that differs, or an experiment/tune
+//      session had trials that could not run
+//   2  bad command line, or a SimError: unreadable or malformed input, a firmware
+//      that is missing, not an AVR ELF, or does not boot or answer
+//   3  any other exception (an internal error)
 #include <CLI/CLI.hpp>
 
 #include <cstdio>

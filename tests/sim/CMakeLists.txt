@@ -32,4 +32,5 @@ if(TARGET sim_core_vectors_test)
   target_include_directories(sim_core_vectors_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/vectors)
   get_filename_component(LM_AVR_BIN_DIR ${LM_FIRMWARE_ELF} DIRECTORY)
   target_compile_definitions(sim_core_vectors_test PRIVATE LM_AVR_BIN_DIR="${LM_AVR_BIN_DIR}")
+  target_link_libraries(sim_core_vectors_test PRIVATE lm_core_sanitized)  # the host side of the vectors
 endif()

@@ -6,7 +6,8 @@
 //    the first brake command, against the floor set by the ping period and the
 //    debounce: (N - 1) * ping + echo + ADC burst;
 //  - simulation speed: simulated seconds per wall second while following a line;
-//  - stack high-water mark from the firmware's painted SRAM, and free RAM.
+//  - stack high-water mark and free RAM: the firmware's own count of painted
+//    bytes never touched (`status` stack=N) against the end of .bss (__heap_start).
 #pragma once
 #include <stdint.h>
 
