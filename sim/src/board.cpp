@@ -1,29 +1,95 @@
 #include "sim/board.h"
 
+#include "contract/pins.h"
 #include "sim/error.h"
+
+extern "C" {
+#include <avr_ioport.h>
+#include <sim_avr.h>
+#include <sim_irq.h>
+}
 
 namespace lmsim {
 
+namespace pins = lm::pins;
+
 Board::Board(const std::string& elf_path, Hcsr04::ResponseFn sonar_fn)
     : mcu(elf_path), ir(mcu), sonar(mcu, std::move(sonar_fn)), bridge(mcu), uart(mcu), busy(mcu), button(mcu) {
-  ir.set_mv(700, 700);
-  uart.on_line([this](const SerialLine& l) {
-    TelemetryRow r;
-    if (!l.text.empty() && l.text[0] >= '0' && l.text[0] <= '9' && parse_telemetry_row(l.text, &r)) {
-      const TimedRow row{l.t_s, r};
-      if (on_row_) on_row_(row);
-      if (keep_rows_) rows_.push_back(row);
-    }
-  });
+  wire();
 }
 
-bool Board::wait_for(const std::string& prefix, double timeout_ms, size_t from, std::string* line) {
+Board::Board(Mcu::Erased erased, Hcsr04::ResponseFn sonar_fn)
+    : mcu(erased), ir(mcu), sonar(mcu, std::move(sonar_fn)), bridge(mcu), uart(mcu), busy(mcu), button(mcu) {
+  wire();
+}
+
+Board::~Board() {
+  for (const auto& w : wires_) avr_unconnect_irq(w.first, w.second);  // before the parts free their IRQs
+}
+
+// The robot's wiring (docs/wiring.md), every pin from contract/pins.h.
+void Board::wire() {
+  connect(ir.irq(IrSensors::Left), mcu.adc_irq(pins::kIrLeft));
+  connect(ir.irq(IrSensors::Right), mcu.adc_irq(pins::kIrRight));
+  connect(mcu.pin_irq(pins::kSonarTrig), sonar.irq(Hcsr04::Trig));
+  connect(sonar.irq(Hcsr04::Echo), mcu.pin_irq(pins::kSonarEcho));
+  connect(mcu.pin_irq(pins::kLeftIn1), bridge.irq(L298n::In1));
+  connect(mcu.pin_irq(pins::kLeftIn2), bridge.irq(L298n::In2));
+  connect(mcu.pin_irq(pins::kRightIn3), bridge.irq(L298n::In3));
+  connect(mcu.pin_irq(pins::kRightIn4), bridge.irq(L298n::In4));
+  connect(mcu.timer1_pwm_irq(pins::kLeftEnable), bridge.irq(L298n::EnA));
+  connect(mcu.timer1_pwm_irq(pins::kRightEnable), bridge.irq(L298n::EnB));
+  avr_irq_register_notify(button.irq(), &Board::hold_button_level, this);
+  connect(button.irq(), mcu.pin_irq(pins::kButton));
+  connect(mcu.pin_irq(pins::kLed), busy.irq());
+  // RXD/TXD (D0/D1): UartLink is on USART0 itself; simavr moves bytes, not pin levels.
+  ir.set_mv(700, 700);
+  uart.on_line([this](const SerialLine& l) { on_line(l); });
+}
+
+// Like a wire: from now on `to` follows `from`, starting with the level `from`
+// already carries (a part drives its output from its constructor on).
+void Board::connect(avr_irq_t* from, avr_irq_t* to) {
+  avr_connect_irq(from, to);
+  wires_.push_back({from, to});
+  if (!(avr_irq_get_flags(from) & IRQ_FLAG_INIT)) avr_raise_irq(from, from->value);
+}
+
+// simavr's port drives an input pin from PORTx (the pull-up) on every PORTx
+// write unless it is told the pin's level comes from outside: the button's
+// level holds against the firmware's writes to PORTB (the busy LED, every tick).
+void Board::hold_button_level(avr_irq_t* /*irq*/, uint32_t value, void* self) {
+  avr_ioport_external_t ext{};
+  ext.name = static_cast<unsigned char>(pins::kButton.port);
+  ext.mask = 1u << pins::kButton.bit;
+  ext.value = (value & 1u) << pins::kButton.bit;
+  avr_ioctl(static_cast<Board*>(self)->mcu.avr(), AVR_IOCTL_IOPORT_SET_EXTERNAL(pins::kButton.port), &ext);
+}
+
+void Board::on_line(const SerialLine& l) {
+  if (is_telemetry_header(l.text)) {
+    std::string missing;
+    header_error_.clear();
+    if (!TelemetryLayout::from_header(l.text, &layout_, &missing))
+      header_error_ = "the firmware's telemetry header lacks the column '" + missing + "': " + l.text;
+    return;
+  }
+  TelemetryRow r;
+  if (looks_like_telemetry_row(l.text, layout_) && parse_telemetry_row(l.text, &r, nullptr, nullptr, layout_)) {
+    const TimedRow row{l.t_s, r};
+    if (on_row_) on_row_(row);
+    if (keep_rows_) rows_.push_back(row);
+  }
+}
+
+bool Board::wait_for_line(const std::function<bool(const std::string&)>& match, double timeout_ms, size_t from,
+                          std::string* line) {
   const uint64_t end = mcu.cycle() + Mcu::us_to_cycles(static_cast<uint64_t>(timeout_ms * 1000));
   size_t checked = from;
   while (true) {
     const auto& lines = uart.lines();
     for (; checked < lines.size(); ++checked) {
-      if (lines[checked].text.rfind(prefix, 0) == 0) {
+      if (match(lines[checked].text)) {
         if (line) *line = lines[checked].text;
         return true;
       }
@@ -31,6 +97,10 @@ bool Board::wait_for(const std::string& prefix, double timeout_ms, size_t from, 
     if (mcu.cycle() >= end || mcu.crashed()) return false;
     mcu.run_until(std::min(end, mcu.cycle() + Mcu::us_to_cycles(1000)));
   }
+}
+
+bool Board::wait_for(const std::string& prefix, double timeout_ms, size_t from, std::string* line) {
+  return wait_for_line([&prefix](const std::string& t) { return t.rfind(prefix, 0) == 0; }, timeout_ms, from, line);
 }
 
 void Board::boot(double timeout_ms) {
@@ -41,24 +111,19 @@ void Board::boot(double timeout_ms) {
 std::string Board::command(const std::string& line, double timeout_ms) {
   const size_t from = uart.lines().size();
   uart.send(line);
-  const uint64_t end = mcu.cycle() + Mcu::us_to_cycles(static_cast<uint64_t>(timeout_ms * 1000));
-  size_t checked = from;
-  while (true) {
-    const auto& lines = uart.lines();
-    for (; checked < lines.size(); ++checked) {
-      const std::string& t = lines[checked].text;
-      if (t.rfind("OK", 0) == 0 || t.rfind("ERR", 0) == 0) return t;
-    }
-    if (mcu.cycle() >= end || mcu.crashed())
-      throw SimError("no reply to '" + line + "' within " + std::to_string(int(timeout_ms)) + " ms");
-    mcu.run_until(std::min(end, mcu.cycle() + Mcu::us_to_cycles(1000)));
-  }
+  std::string reply;
+  const auto is_reply = [](const std::string& t) { return t.rfind("OK", 0) == 0 || t.rfind("ERR", 0) == 0; };
+  if (!wait_for_line(is_reply, timeout_ms, from, &reply))
+    throw SimError("no reply to '" + line + "' within " + std::to_string(int(timeout_ms)) + " ms");
+  return reply;
 }
 
 void Board::start_streaming() {
   const size_t from = uart.lines().size();
   uart.send("stream on");
-  if (!wait_for(kTelemetryHeader, 2000, from)) throw SimError("the firmware did not start streaming telemetry");
+  if (!wait_for_line(is_telemetry_header, 2000, from, nullptr))
+    throw SimError("the firmware did not start streaming telemetry");
+  if (!header_error_.empty()) throw SimError(header_error_);
 }
 
 }  // namespace lmsim

@@ -40,4 +40,5 @@ if(TARGET sim_core_vectors_test)
   target_sources(sim_core_vectors_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/vectors/core_vectors.cpp)
   target_include_directories(sim_core_vectors_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/vectors)
   target_compile_definitions(sim_core_vectors_test PRIVATE LM_AVR_BIN_DIR="${LM_AVR_BIN_DIR}")
+  target_link_libraries(sim_core_vectors_test PRIVATE lm_core_sanitized)  # the host side of the vectors
 endif()

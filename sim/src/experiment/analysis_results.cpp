@@ -36,7 +36,7 @@ Picture picture(const TrialRecord& r, const std::string& track_json) {
     p.t_s.push_back(std::round(f.t_s * 100) / 100);
     p.x_cm.push_back(std::round(f.x_cm * 10) / 10);
     p.y_cm.push_back(std::round(f.y_cm * 10) / 10);
-    p.state.push_back(f.state);
+    p.state.push_back(lm::run_state_text(f.state));
   }
   p.completed = r.completed;
   p.end_reason = r.end_reason;

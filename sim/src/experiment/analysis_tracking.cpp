@@ -37,7 +37,7 @@ ErrorTrace error_trace(const std::vector<twin::Sample>& trace, double until_s) {
     if (f.t_s < 0 || f.t_s > until_s) continue;
     out.t_s.push_back(std::round(f.t_s * 1000) / 1000);
     out.lateral_cm.push_back(std::round(f.lateral_cm * 1000) / 1000);
-    out.state.push_back(f.state);
+    out.state.push_back(lm::run_state_text(f.state));
   }
   return out;
 }
