@@ -15,13 +15,13 @@ TEST(ContractParams, NamesOfSomeParameters) {
   const std::pair<Param, std::string> cases[] = {
       {Param::TickMs, "tick_ms"},         {Param::PingMs, "ping_ms"}, {Param::Kp, "kp"},
       {Param::ILimit, "i_limit"},         {Param::ObstacleMm, "obstacle_mm"}, {Param::TempC, "temp_c"},
-      {Param::Spiral0Mm, "spiral0_mm"},   {Param::ThR, "th_r"}};
+      {Param::Spiral0Mm, "spiral0_mm"},   {Param::TrackMm, "track_mm"}, {Param::BlackR, "black_r"}};
   for (const auto& [param, name] : cases) EXPECT_EQ(lm::param_text(param), name);
 }
 
 TEST(ContractParams, FirstAndLastAndOutOfRange) {
   EXPECT_STREQ(lm::param_text(static_cast<Param>(0)), "tick_ms");
-  EXPECT_STREQ(lm::param_text(static_cast<Param>(lm::kParamCount - 1)), "th_r");
+  EXPECT_STREQ(lm::param_text(static_cast<Param>(lm::kParamCount - 1)), "black_r");
   EXPECT_STREQ(lm::param_text(static_cast<Param>(lm::kParamCount)), "?");
   EXPECT_STREQ(lm::param_text(static_cast<Param>(255)), "?");
 }

@@ -15,7 +15,8 @@ TEST(ContractStates, NamesInRunStateOrder) {
     RunState s;
     const char* name;
   } cases[] = {{RunState::Follow, "FOLLOW"},   {RunState::Detect, "DETECT"}, {RunState::Avoid, "AVOID"},
-               {RunState::Recover, "RECOVER"}, {RunState::Search, "SEARCH"}, {RunState::Idle, "IDLE"}};
+               {RunState::Recover, "RECOVER"}, {RunState::Search, "SEARCH"}, {RunState::Idle, "IDLE"},
+               {RunState::Cal, "CAL"},         {RunState::Tune, "TUNE"}};
   static_assert(sizeof cases / sizeof cases[0] == lm::kRunStateCount, "one row per RunState");
   for (const auto& c : cases) {
     EXPECT_STREQ(lm::run_state_text(c.s), c.name);
@@ -27,7 +28,7 @@ TEST(ContractStates, NamesInRunStateOrder) {
 }
 
 TEST(ContractStates, ParseRejectsAnythingElse) {
-  for (const char* text : {"", "follow", "FOLLOWX", "FOLL", "IDLE ", "?", "STOP"}) {
+  for (const char* text : {"", "follow", "FOLLOWX", "FOLL", "IDLE ", "?", "STOP", "cal", "TUNED"}) {
     RunState s = RunState::Avoid;
     EXPECT_FALSE(lm::parse_run_state(text, &s)) << "'" << text << "'";
     EXPECT_EQ(s, RunState::Avoid) << "untouched";
@@ -48,7 +49,8 @@ TEST(ContractStates, FollowAndDetectDriveWithTheLineController) {
     RunState s;
     bool following;
   } cases[] = {{RunState::Follow, true},   {RunState::Detect, true}, {RunState::Avoid, false},
-               {RunState::Recover, false}, {RunState::Search, false}, {RunState::Idle, false}};
+               {RunState::Recover, false}, {RunState::Search, false}, {RunState::Idle, false},
+               {RunState::Cal, false},     {RunState::Tune, false}};
   for (const auto& c : cases) EXPECT_EQ(lm::is_following(c.s), c.following) << lm::run_state_text(c.s);
 }
 

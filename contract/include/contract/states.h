@@ -51,7 +51,7 @@ inline bool text_is(const char* a, const char* b) {
   return *a == *b;
 }
 
-// "FOLLOW" .. "IDLE" -> RunState; false for any other text.
+// "FOLLOW" .. "TUNE" -> RunState; false for any other text.
 inline bool parse_run_state(const char* text, RunState* out) {
   for (uint8_t i = 0; i < kRunStateCount; ++i) {
     if (text_is(text, run_state_text(static_cast<RunState>(i)))) {
