@@ -4,8 +4,12 @@
 
 namespace {
 
+constexpr uint16_t kTickMs = 20;  // tuned: 50 Hz
+constexpr int kBetweenTicks = lm::LineEstimator::kBetweenMs / kTickMs;  // 100
+constexpr int kStartTicks = lm::LineEstimator::kStartMs / kTickMs;      // 15
+
 const lm::Calibration& cal() {
-  static const lm::Calibration c{{100, 900, 500}, {100, 900, 500}};
+  static const lm::Calibration c{{100, 900}, {100, 900}};  // threshold 500
   return c;
 }
 
@@ -21,7 +25,7 @@ TEST(LineEstimator, BinaryTruthTable) {
       {501, 100, 500, true},
   };
   lm::LineEstimator est;
-  est.configure(lm::LineMode::Binary, cal());
+  est.configure(lm::LineMode::Binary, cal(), 50);
   for (const auto& c : cases) {
     const lm::LineReading r = est.update(c.l, c.r);
     EXPECT_EQ(r.error_permille, c.e) << c.l << "," << c.r;
@@ -30,13 +34,38 @@ TEST(LineEstimator, BinaryTruthTable) {
 }
 
 TEST(LineEstimator, BlacknessMapsWhiteToZeroBlackToThousand) {
-  const lm::SensorCal s{100, 900, 500};
+  const lm::SensorCal s{100, 900};
   struct Case { uint16_t adc, permille; };
-  const Case cases[] = {{0, 0}, {100, 0}, {500, 500}, {300, 250}, {900, 1000}, {1023, 1000}};
+  const Case cases[] = {{0, 0}, {100, 0}, {500, 500}, {300, 250}, {899, 998}, {900, 1000}, {1023, 1000}};
   for (const auto& c : cases) EXPECT_EQ(lm::blackness_permille(c.adc, s), c.permille) << c.adc;
   // Unusable calibration (black <= white) falls back to the threshold.
-  EXPECT_EQ(lm::blackness_permille(600, lm::SensorCal{500, 500, 500}), 1000);
-  EXPECT_EQ(lm::blackness_permille(400, lm::SensorCal{500, 500, 500}), 0);
+  EXPECT_EQ(lm::blackness_permille(600, lm::SensorCal{500, 500}), 1000);
+  EXPECT_EQ(lm::blackness_permille(400, lm::SensorCal{500, 500}), 0);
+  EXPECT_EQ(lm::blackness_permille(500, lm::SensorCal{600, 400}), 0);     // inverted: threshold 500
+  EXPECT_EQ(lm::blackness_permille(501, lm::SensorCal{600, 400}), 1000);
+}
+
+// scale = 1000 * 256 / span, 16 bits; 0 (binary fallback) below a 4-count span.
+TEST(LineEstimator, BlacknessScaleTable) {
+  struct Case { uint16_t white, black, scale; };
+  const Case cases[] = {{100, 900, 320}, {0, 1023, 250}, {100, 104, 64000}, {100, 103, 0},
+                        {500, 500, 0},   {900, 100, 0},  {150, 800, 393}};
+  for (const auto& c : cases)
+    EXPECT_EQ(lm::blackness_scale(lm::SensorCal{c.white, c.black}), c.scale) << c.white << ".." << c.black;
+}
+
+// The 16-bit scale truncates: a reading is never above the exact ratio and at
+// most span/256 + 1 permille below it (under 5 for any 10-bit span).
+TEST(LineEstimator, BlacknessCloseToExact) {
+  const lm::SensorCal cals[] = {{100, 900}, {0, 1023}, {150, 800}, {300, 307}, {40, 1000}};
+  for (const auto& c : cals) {
+    for (uint16_t adc = c.white; adc <= c.black; ++adc) {
+      const double exact = 1000.0 * (adc - c.white) / (c.black - c.white);
+      const uint16_t got = lm::blackness_permille(adc, c);
+      ASSERT_LE(got, exact + 1e-9) << adc;  // truncated, never above
+      ASSERT_GE(got, exact - ((c.black - c.white) / 256.0 + 1.0)) << adc;
+    }
+  }
 }
 
 TEST(LineEstimator, WeightedErrorIsHalfTheDifference) {
@@ -44,7 +73,7 @@ TEST(LineEstimator, WeightedErrorIsHalfTheDifference) {
   const Case cases[] = {{500, 100, 250}, {900, 100, 500}, {100, 340, -150}, {900, 900, 0}, {600, 500, 62}};
   for (const auto& c : cases) {
     lm::LineEstimator est;  // fresh: no history
-    est.configure(lm::LineMode::Weighted, cal());
+    est.configure(lm::LineMode::Weighted, cal(), kTickMs);
     est.reset();
     const lm::LineReading r = est.update(c.l, c.r);
     EXPECT_EQ(r.error_permille, c.e);
@@ -52,26 +81,68 @@ TEST(LineEstimator, WeightedErrorIsHalfTheDifference) {
   }
 }
 
-// Placed on the line, the robot sees white on both sides: between, for up to
-// kMaxBetweenSamples; a line that never shows up after that is lost.
-TEST(LineEstimator, WeightedStartsBetweenThenTimesOut) {
-  lm::LineEstimator est;
-  est.configure(lm::LineMode::Weighted, cal());
-  est.reset();
-  for (int i = 0; i < lm::LineEstimator::kMaxBetweenSamples; ++i) {
+// Placed on the line, the robot sees white on both sides: between, for
+// kStartMs; a line that no sensor touches by then is lost (a robot put down
+// away from the line does not drive on blind). In ticks of the configured period.
+TEST(LineEstimator, WeightedStartsBetweenThenTimesOutAfterStartMs) {
+  struct Case { uint16_t tick_ms; int ticks; };
+  const Case cases[] = {{10, 30}, {20, 15}, {50, 6}, {100, 3}, {300, 1}, {1000, 1}};
+  for (const auto& c : cases) {
+    lm::LineEstimator est;
+    est.configure(lm::LineMode::Weighted, cal(), c.tick_ms);
+    est.reset();
+    for (int i = 0; i < c.ticks; ++i) {
+      const lm::LineReading r = est.update(100, 100);
+      ASSERT_TRUE(r.seen) << c.tick_ms << " ms, tick " << i;
+      ASSERT_EQ(r.error_permille, 0);
+    }
     const lm::LineReading r = est.update(100, 100);
-    ASSERT_TRUE(r.seen) << i;
-    ASSERT_EQ(r.error_permille, 0);
+    EXPECT_FALSE(r.seen) << c.tick_ms << " ms";
+    EXPECT_EQ(r.error_permille, 0);  // never seen on either side
+    EXPECT_TRUE(est.update(340, 100).seen);  // touched again: tracking
   }
-  const lm::LineReading r = est.update(100, 100);
-  EXPECT_FALSE(r.seen);
-  EXPECT_EQ(r.error_permille, 0);
-  EXPECT_TRUE(est.update(340, 100).seen);  // touched again: tracking
+}
+
+// Once a sensor has seen the line, both-white counts as between for kBetweenMs.
+TEST(LineEstimator, WeightedBetweenLastsBetweenMsOnceSeen) {
+  struct Case { uint16_t tick_ms; int ticks; };
+  const Case cases[] = {{10, 200}, {20, 100}, {50, 40}, {100, 20}, {1000, 2}};
+  for (const auto& c : cases) {
+    lm::LineEstimator est;
+    est.configure(lm::LineMode::Weighted, cal(), c.tick_ms);
+    est.reset();
+    est.update(340, 100);  // the left sensor's inner edge: confirmed
+    for (int i = 0; i < c.ticks; ++i) ASSERT_TRUE(est.update(100, 100).seen) << c.tick_ms << " ms, tick " << i;
+    EXPECT_FALSE(est.update(100, 100).seen) << c.tick_ms << " ms";
+  }
+}
+
+// A touch restarts the between count.
+TEST(LineEstimator, WeightedTouchRestartsTheBetweenCount) {
+  lm::LineEstimator est;
+  est.configure(lm::LineMode::Weighted, cal(), kTickMs);
+  est.reset();
+  for (int k = 0; k < 5; ++k) {
+    ASSERT_TRUE(est.update(340, 100).seen);
+    for (int i = 0; i < kBetweenTicks; ++i) ASSERT_TRUE(est.update(100, 100).seen) << k << "," << i;
+  }
+  EXPECT_FALSE(est.update(100, 100).seen);
+}
+
+// configure() again (a new tick period) changes the limits.
+TEST(LineEstimator, ReconfigureChangesTheLimits) {
+  lm::LineEstimator est;
+  est.configure(lm::LineMode::Weighted, cal(), 20);
+  est.configure(lm::LineMode::Weighted, cal(), 100);
+  est.reset();
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(est.update(100, 100).seen);
+  EXPECT_FALSE(est.update(100, 100).seen);
+  EXPECT_EQ(&est.calibration(), &cal());  // keeps a reference
 }
 
 TEST(LineEstimator, ForgetMeansLostUntilSeen) {
   lm::LineEstimator est;
-  est.configure(lm::LineMode::Weighted, cal());
+  est.configure(lm::LineMode::Weighted, cal(), kTickMs);
   est.reset();
   est.forget();
   EXPECT_FALSE(est.update(100, 100).seen);
@@ -81,9 +152,9 @@ TEST(LineEstimator, ForgetMeansLostUntilSeen) {
 // both sides and must count as seen, not lost.
 TEST(LineEstimator, WeightedCentredBetweenSensorsIsSeen) {
   lm::LineEstimator est;
-  est.configure(lm::LineMode::Weighted, cal());
+  est.configure(lm::LineMode::Weighted, cal(), kTickMs);
   est.update(340, 100);  // line touching the left sensor's inner edge (c = 300)
-  for (int i = 0; i < lm::LineEstimator::kMaxBetweenSamples; ++i) {
+  for (int i = 0; i < kBetweenTicks; ++i) {
     const lm::LineReading r = est.update(100, 100);
     ASSERT_TRUE(r.seen);
     ASSERT_EQ(r.error_permille, 0);
@@ -112,7 +183,7 @@ TEST(LineEstimator, WeightedFollowsWhereTheLineCameFrom) {
       {500, 100, true, 250, "seen on the other side: it swept across the gap, as read"},
   };
   lm::LineEstimator est;
-  est.configure(lm::LineMode::Weighted, cal());
+  est.configure(lm::LineMode::Weighted, cal(), kTickMs);
   est.reset();
   for (const auto& st : steps) {
     const lm::LineReading r = est.update(st.l, st.r);
@@ -123,7 +194,7 @@ TEST(LineEstimator, WeightedFollowsWhereTheLineCameFrom) {
 
 TEST(LineEstimator, ResetForgetsTheSide) {
   lm::LineEstimator est;
-  est.configure(lm::LineMode::Weighted, cal());
+  est.configure(lm::LineMode::Weighted, cal(), kTickMs);
   est.update(500, 100);
   est.update(900, 100);
   est.update(100, 100);  // lost to the left
@@ -131,6 +202,8 @@ TEST(LineEstimator, ResetForgetsTheSide) {
   const lm::LineReading r = est.update(100, 100);
   EXPECT_TRUE(r.seen);
   EXPECT_EQ(r.error_permille, 0);
+  for (int i = 1; i < kStartTicks; ++i) ASSERT_TRUE(est.update(100, 100).seen);  // the start window again
+  EXPECT_FALSE(est.update(100, 100).seen);
 }
 
 }  // namespace

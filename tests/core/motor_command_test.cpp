@@ -38,3 +38,32 @@ TEST(MotorCommand, AlwaysWithinZeroTo255) {
 }
 
 }  // namespace
+
+namespace {
+
+// base' = base * (1 - pct/100 * |u|/255), in 16-bit integer steps.
+TEST(MotorCommand, SlowdownTable) {
+  struct Case { uint8_t base; int16_t u; uint8_t pct; int16_t l, r; };
+  const Case cases[] = {
+      {150, 0, 60, 150, 150},     // straight: full speed
+      {150, 255, 60, 0, 255},     // base 60 at full turn: 60 - 255 clipped, 60 + 255 clipped
+      {150, 100, 60, 16, 216},    // slow = 23 %, base 116
+      {150, -100, 60, 216, 16},
+      {150, 100, 0, 50, 250},     // 0: the paper
+      {200, 51, 100, 109, 211},   // slow = 20 %, base 160
+      {150, 400, 60, 0, 255},     // |u| above 255 counts as 255
+  };
+  for (const auto& c : cases) {
+    const lm::MotorCommand m = lm::mix(c.base, c.u, true, c.pct);
+    EXPECT_EQ(m.left_pwm, c.l) << int(c.base) << " " << c.u << " " << int(c.pct);
+    EXPECT_EQ(m.right_pwm, c.r) << int(c.base) << " " << c.u << " " << int(c.pct);
+  }
+}
+
+TEST(MotorCommand, Constants) {
+  EXPECT_EQ(lm::kCoast, (lm::MotorCommand{0, 0, false}));
+  EXPECT_EQ(lm::kBrake, (lm::MotorCommand{0, 0, true}));
+  EXPECT_FALSE(lm::kCoast == lm::kBrake);
+}
+
+}  // namespace

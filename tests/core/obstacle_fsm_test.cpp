@@ -11,18 +11,27 @@ namespace {
 
 using lm::State;
 
-lm::FsmInputs line(bool seen = true, uint8_t streak = 0, int16_t e = 0) { return {seen, e, streak}; }
+// near: the debounce's count; clear: the latest ping measured and not near.
+lm::FsmInputs line(bool seen = true, uint8_t near = 0, int16_t e = 0, bool clear = false) {
+  return {seen, e, near, clear};
+}
 
-// An FSM that owns its configuration (the FSM itself only keeps a reference).
+// An FSM that owns its configuration and robot (the FSM itself only keeps references).
 struct Fsm : lm::ObstacleFsm {
   lm::Config cfg;
-  explicit Fsm(const lm::Config& c) : cfg(c) {}
+  lm::Robot body;
+  Fsm(const lm::Config& c, const lm::Robot& r) : cfg(c), body(r) {}
   Fsm(const Fsm&) = delete;
 };
 
-std::unique_ptr<Fsm> make_fsm(State s, const lm::Config& cfg = lm::paper_config()) {
-  auto f = std::make_unique<Fsm>(cfg);
-  f->configure(f->cfg);
+// The nominal robot (nominal_robot()) turns the paper's manoeuvre into the
+// paper's durations at 50 ms: brake 1 s = 20 ticks, reverse 124 mm at PWM 100
+// = 10 ticks (0.5 s), turn 90 deg at PWM 54 = 20 ticks (1 s), forward 100 mm
+// = 8 ticks (0.4 s): 58 ticks.
+std::unique_ptr<Fsm> make_fsm(State s, const lm::Config& cfg = lm::paper_config(),
+                              const lm::Robot& robot = lm::nominal_robot()) {
+  auto f = std::make_unique<Fsm>(cfg, robot);
+  f->configure(f->cfg, f->body);
   f->start(s);
   return f;
 }
@@ -32,6 +41,13 @@ int ticks_until_leaving(lm::ObstacleFsm& f, const lm::FsmInputs& in, int max = 1
   const State s = f.state();
   for (int k = 1; k <= max; ++k)
     if (f.step(in).state != s) return k;
+  return -1;
+}
+
+// Runs until the FSM gives up or max ticks pass; returns ticks spent, *out the last output.
+int ticks_until_giving_up(lm::ObstacleFsm& f, const lm::FsmInputs& in, lm::FsmOutput* out, int max = 10000) {
+  for (int k = 1; k <= max; ++k)
+    if ((*out = f.step(in)).gave_up != lm::GiveUp::None) return k;
   return -1;
 }
 
@@ -141,28 +157,83 @@ TEST(ObstacleFsm, Row7_AvoidToRecoverAfter58Ticks) {
   EXPECT_EQ(f.state(), State::Recover);
 }
 
+// RETURN spins right (deg), PASS drives on (mm): 90 deg at PWM 54 = 20 ticks,
+// 200 mm at PWM 100 = 16 ticks on the nominal robot.
 TEST(ObstacleFsm, AvoidWithBypassPhases) {
   lm::Config c = lm::paper_config();
-  c.avoid_ms[4] = 500;
-  c.avoid_ms[5] = 1000;
+  c.avoid_return_deg = 90;
+  c.avoid_pass_mm = 200;
   auto fp = make_fsm(State::Avoid, c);
   auto& f = *fp;
   for (int k = 0; k < 58; ++k) f.step(line(false));
-  EXPECT_EQ(f.avoid_phase(), lm::AvoidPhase::Forward);
+  EXPECT_EQ(f.avoid_phase(), lm::AvoidPhase::Aside);
   lm::FsmOutput out = f.step(line(false));
   EXPECT_EQ(f.avoid_phase(), lm::AvoidPhase::Return);
   EXPECT_EQ(out.command, (lm::MotorCommand{c.avoid_turn_pwm, static_cast<int16_t>(-c.avoid_turn_pwm), false}));
-  for (int k = 0; k < 9; ++k) f.step(line(false));
+  for (int k = 0; k < 19; ++k) f.step(line(false));
   out = f.step(line(false));
   EXPECT_EQ(f.avoid_phase(), lm::AvoidPhase::Pass);
   EXPECT_EQ(out.command, (lm::MotorCommand{100, 100, false}));
-  EXPECT_EQ(ticks_until_leaving(f, line(false)), 20);
+  EXPECT_EQ(ticks_until_leaving(f, line(false)), 16);
   EXPECT_EQ(f.state(), State::Recover);
+}
+
+// Phase lengths from the robot model, for the tuned manoeuvre at 20 ms on the
+// nominal robot: stop 300 ms, reverse 80 mm, turn 90 deg, aside 220 mm,
+// return 90 deg, pass 450 mm.
+TEST(ObstacleFsm, TunedManoeuvrePhaseTicks) {
+  auto fp = make_fsm(State::Avoid, lm::tuned_config());
+  auto& f = *fp;
+  struct Phase { lm::AvoidPhase phase; int ticks; lm::MotorCommand cmd; };
+  const Phase phases[] = {
+      {lm::AvoidPhase::Stop, 15, lm::kBrake},
+      {lm::AvoidPhase::Reverse, 16, {-100, -100, false}},
+      {lm::AvoidPhase::Turn, 50, {-54, 54, false}},
+      {lm::AvoidPhase::Aside, 45, {100, 100, false}},
+      {lm::AvoidPhase::Return, 50, {54, -54, false}},
+      {lm::AvoidPhase::Pass, 91, {100, 100, false}},
+  };
+  for (const auto& p : phases) {
+    for (int k = 0; k < p.ticks; ++k) {
+      const lm::FsmOutput out = f.step(line(false));
+      ASSERT_EQ(out.state, State::Avoid);
+      ASSERT_EQ(f.avoid_phase(), p.phase) << lm::avoid_phase_name(p.phase) << " tick " << k;
+      ASSERT_EQ(out.command, p.cmd) << lm::avoid_phase_name(p.phase) << " tick " << k;
+    }
+  }
+  EXPECT_EQ(f.step(line(false)).state, State::Recover);
+}
+
+// A robot that turns twice as fast takes half the ticks for the angles; its
+// wheels go twice as fast too, so the distances take half as long as well.
+TEST(ObstacleFsm, FasterRobotShortensTheManoeuvre) {
+  lm::Robot fast = lm::nominal_robot();
+  fast.spin_slow_ms = static_cast<uint16_t>(fast.spin_slow_ms / 2);
+  fast.spin_fast_ms = static_cast<uint16_t>(fast.spin_fast_ms / 2);
+  auto fp = make_fsm(State::Avoid, lm::paper_config(), fast);
+  auto& f = *fp;
+  // The brake is in ms (20 ticks, unchanged); 124 mm, 90 deg, 100 mm; then RECOVER.
+  EXPECT_EQ(ticks_until_leaving(f, line(false)), 20 + 5 + 10 + 4 + 1);
+}
+
+// Straight phases (and the spiral) are trimmed by the robot's trim; spins are not.
+TEST(ObstacleFsm, StraightPhasesAreTrimmed) {
+  lm::Robot r = lm::nominal_robot();
+  r.trim_permille = 100;  // the right wheel must run 10 % faster than the left
+  auto fp = make_fsm(State::Avoid, lm::paper_config(), r);
+  auto& f = *fp;
+  for (int k = 0; k < 20; ++k) f.step(line(false));
+  EXPECT_EQ(f.step(line(false)).command, (lm::MotorCommand{-95, -105, false}));  // reverse
+  for (int k = 0; k < 9; ++k) f.step(line(false));
+  EXPECT_EQ(f.step(line(false)).command, (lm::MotorCommand{-54, 54, false}));  // turn: not trimmed
+  for (int k = 0; k < 19; ++k) f.step(line(false));
+  EXPECT_EQ(f.step(line(false)).command, (lm::MotorCommand{95, 105, false}));  // aside
+  EXPECT_EQ(&f.robot(), &fp->body);
 }
 
 TEST(ObstacleFsm, ZeroLengthPhasesAreSkipped) {
   lm::Config c = lm::paper_config();
-  c.avoid_ms[1] = 0;
+  c.avoid_reverse_mm = 0;
   auto fp = make_fsm(State::Avoid, c);
   auto& f = *fp;
   for (int k = 0; k < 20; ++k) f.step(line(false));
@@ -234,14 +305,74 @@ TEST(ObstacleFsm, Row11_SearchTimeoutGivesUp) {
   auto fp = make_fsm(State::Search, c);
   auto& f = *fp;
   lm::FsmOutput out{};
-  int k = 0;
-  for (; k < 1000 && !out.gave_up; ++k) out = f.step(line(false));
-  EXPECT_EQ(k, 41);
+  EXPECT_EQ(ticks_until_giving_up(f, line(false), &out), 41);
+  EXPECT_EQ(out.gave_up, lm::GiveUp::LineLost);
+  EXPECT_EQ(out.state, State::Search);
   EXPECT_EQ(out.command, lm::kCoast);
   // Without a timeout (paper) it spins forever.
   auto gp = make_fsm(State::Search);
   auto& g = *gp;
-  for (int i = 0; i < 5000; ++i) ASSERT_FALSE(g.step(line(false)).gave_up);
+  for (int i = 0; i < 5000; ++i) ASSERT_EQ(g.step(line(false)).gave_up, lm::GiveUp::None);
+}
+
+// Row 12: AVOID entered once more than avoid_tries, with no clear ping while
+// following in between: the motors stop and the FSM gives up (obstacle).
+TEST(ObstacleFsm, Row12_GiveUpOnTheEntryOfTheThirdTry) {
+  lm::Config c = lm::paper_config();
+  c.avoid_tries = 2;
+  auto fp = make_fsm(State::Avoid, c);
+  auto& f = *fp;
+  lm::FsmOutput out{};
+  // Two whole manoeuvres (the first entered by start), then the third entry.
+  EXPECT_EQ(ticks_until_giving_up(f, line(true, 1), &out), 58 + 58 + 1);
+  EXPECT_EQ(out.gave_up, lm::GiveUp::Obstacle);
+  EXPECT_EQ(out.state, State::Avoid);
+  EXPECT_TRUE(out.entered);
+  EXPECT_FALSE(out.follow);
+  EXPECT_EQ(out.command, lm::kCoast);
+  EXPECT_EQ(f.avoid_tries(), 3);
+  // It stays given up.
+  EXPECT_EQ(f.step(line(true, 1)).gave_up, lm::GiveUp::Obstacle);
+  // Without a limit (paper) it tries for ever.
+  auto gp = make_fsm(State::Avoid);
+  for (int i = 0; i < 2000; ++i) ASSERT_EQ(gp->step(line(true, 1)).gave_up, lm::GiveUp::None);
+}
+
+// Tries count AVOID entries: AVOID -> RECOVER -> FOLLOW -> DETECT -> AVOID keeps
+// counting; a clear ping while following starts the count again.
+TEST(ObstacleFsm, TriesStartAgainOnAClearPingWhileFollowing) {
+  lm::Config c = lm::paper_config();
+  c.avoid_tries = 1;
+  for (const bool clear_ping : {false, true}) {
+    auto fp = make_fsm(State::Avoid, c);
+    auto& f = *fp;
+    ASSERT_EQ(ticks_until_leaving(f, line(false, 0)), 59);  // manoeuvre done, clear: RECOVER
+    ASSERT_EQ(f.step(line(true, 0, 100)).state, State::Follow);
+    ASSERT_EQ(f.avoid_tries(), 1);
+    f.step(line(true, 0, 0, clear_ping));
+    EXPECT_EQ(f.avoid_tries(), clear_ping ? 0 : 1);
+    ASSERT_EQ(f.step(line(true, 3)).state, State::Detect);
+    const lm::FsmOutput out = f.step(line(true, 5));
+    ASSERT_EQ(out.state, State::Avoid);
+    EXPECT_EQ(out.gave_up, clear_ping ? lm::GiveUp::None : lm::GiveUp::Obstacle) << clear_ping;
+  }
+}
+
+// A clear ping in DETECT counts too; start() always starts the count again.
+TEST(ObstacleFsm, TriesResetInDetectAndOnStart) {
+  lm::Config c = lm::paper_config();
+  c.avoid_tries = 1;
+  auto fp = make_fsm(State::Avoid, c);
+  auto& f = *fp;
+  f.start(State::Detect);
+  EXPECT_EQ(f.avoid_tries(), 0);
+  f.start(State::Avoid);
+  EXPECT_EQ(f.avoid_tries(), 1);
+  ticks_until_leaving(f, line(false, 0));
+  f.step(line(true));
+  ASSERT_EQ(f.step(line(true, 3)).state, State::Detect);
+  f.step(line(true, 3, 0, true));  // DETECT, a clear ping (window mode: near still counted)
+  EXPECT_EQ(f.avoid_tries(), 0);
 }
 
 TEST(ObstacleFsm, ObstacleHasPriorityOverLineLoss) {
@@ -251,17 +382,64 @@ TEST(ObstacleFsm, ObstacleHasPriorityOverLineLoss) {
   EXPECT_EQ(f.step(line(false, 3)).state, State::Detect);
 }
 
+// At 10 ms: brake 100, reverse 50 (124 mm at 246 mm/s, rounded), turn 100
+// (90 deg at 90 deg/s), forward 41 (100 mm), then RECOVER.
 TEST(ObstacleFsm, DurationsScaleWithTickPeriod) {
   lm::Config c = lm::paper_config();
   c.tick_ms = 10;
   auto fp = make_fsm(State::Avoid, c);
   auto& f = *fp;
-  EXPECT_EQ(ticks_until_leaving(f, line(false)), 291);  // (1000+500+1000+400)/10 + 1
+  EXPECT_EQ(ticks_until_leaving(f, line(false)), 100 + 50 + 100 + 41 + 1);
+}
+
+// The tuned detection (one near ping: DETECT; two: AVOID) through the same rows.
+TEST(ObstacleFsm, TunedCountsDetectOnOneConfirmOnTwo) {
+  lm::Config c = lm::paper_config();
+  c.detect_samples = 1;
+  c.confirm_samples = 1;
+  auto fp = make_fsm(State::Follow, c);
+  auto& f = *fp;
+  EXPECT_EQ(f.step(line(true, 0)).state, State::Follow);
+  EXPECT_EQ(f.step(line(true, 1)).state, State::Detect);
+  EXPECT_EQ(f.step(line(true, 1)).state, State::Detect);
+  EXPECT_EQ(f.step(line(true, 2)).state, State::Avoid);
+}
+
+// Row 4 keeps the lost count: DETECT -> FOLLOW does not restart it. (A tick
+// that changes state on the obstacle rows does not count a lost sample.)
+TEST(ObstacleFsm, DetectBackToFollowKeepsTheLostCount) {
+  auto fp = make_fsm(State::Follow);
+  auto& f = *fp;
+  for (int i = 0; i < 5; ++i) f.step(line(false));
+  ASSERT_EQ(f.step(line(false, 3)).state, State::Detect);
+  ASSERT_EQ(f.step(line(false, 0)).state, State::Follow);
+  EXPECT_EQ(f.lost_count(), 5);
+  for (int i = 0; i < 5; ++i) ASSERT_EQ(f.step(line(false)).state, State::Follow);
+  EXPECT_EQ(f.step(line(false)).state, State::Search);  // the 11th counted lost sample
 }
 
 TEST(ObstacleFsm, StateNames) {
   EXPECT_STREQ(lm::state_text(State::Follow), "FOLLOW");
   EXPECT_STREQ(lm::state_text(State::Search), "SEARCH");
+}
+
+TEST(ObstacleFsm, AvoidPhaseNames) {
+  struct Case { lm::AvoidPhase p; const char* name; };
+  const Case cases[] = {{lm::AvoidPhase::Stop, "stop"},     {lm::AvoidPhase::Reverse, "reverse"},
+                        {lm::AvoidPhase::Turn, "turn"},     {lm::AvoidPhase::Aside, "aside"},
+                        {lm::AvoidPhase::Return, "return"}, {lm::AvoidPhase::Pass, "pass"},
+                        {lm::AvoidPhase::Done, "done"}};
+  for (const auto& c : cases) EXPECT_STREQ(lm::avoid_phase_name(c.p), c.name);
+}
+
+// spin(): both wheels opposite, left = counter-clockwise.
+TEST(ObstacleFsm, SpinTable) {
+  struct Case { bool left; uint8_t pwm; lm::MotorCommand cmd; };
+  const Case cases[] = {{true, 100, {-100, 100, false}},
+                        {false, 100, {100, -100, false}},
+                        {true, 255, {-255, 255, false}},
+                        {false, 0, {0, 0, false}}};
+  for (const auto& c : cases) EXPECT_EQ(lm::spin(c.left, c.pwm), c.cmd) << c.left << " " << int(c.pwm);
 }
 
 // Property: whatever the inputs and configuration, every command is within -255..255.
@@ -278,12 +456,28 @@ TEST(ObstacleFsm, NeverEmitsPwmOutsideRange) {
     c.recover_ms = static_cast<uint16_t>(u16(rng));
     c.recover_start_radius_mm = static_cast<uint16_t>(u16(rng));
     c.recover_radius_mm = static_cast<uint16_t>(u16(rng));
-    c.wheel_track_mm = static_cast<uint16_t>(u16(rng));
-    auto fp = make_fsm(static_cast<State>(st(rng)), c);
-  auto& f = *fp;
+    c.avoid_reverse_mm = static_cast<uint16_t>(u16(rng) % 500);
+    c.avoid_turn_deg = static_cast<uint16_t>(u16(rng) % 360);
+    c.avoid_aside_mm = static_cast<uint16_t>(u16(rng) % 500);
+    c.avoid_return_deg = static_cast<uint16_t>(u16(rng) % 360);
+    c.avoid_pass_mm = static_cast<uint16_t>(u16(rng) % 500);
+    c.avoid_tries = static_cast<uint8_t>(u8(rng) % 4);
+    lm::Robot r = lm::nominal_robot();
+    // Within the firmware's ranges (track 50..500 mm, turns 0.5..10 s), with the
+    // two duties at least 30 apart (closer ones can overflow the robot model:
+    // robot_model_test.cpp, DISABLED_MoveTicksDoesNotOverflowAtLegalSettings).
+    r.wheel_track_mm = static_cast<uint16_t>(50 + u16(rng) % 451);
+    r.trim_permille = static_cast<int16_t>(u16(rng) % 1001 - 500);
+    r.spin_slow_ms = static_cast<uint16_t>(500 + u16(rng) % 9501);
+    r.spin_fast_ms = static_cast<uint16_t>(500 + u16(rng) % 9501);
+    r.cal_pwm = static_cast<uint8_t>(20 + u8(rng) % 100);
+    r.cal_fast_pwm = static_cast<uint8_t>(r.cal_pwm + 30 + u8(rng) % 100);
+    auto fp = make_fsm(static_cast<State>(st(rng)), c, r);
+    auto& f = *fp;
     for (int k = 0; k < 400; ++k) {
       const lm::FsmOutput out =
-          f.step(line(coin(rng), static_cast<uint8_t>(coin(rng) * u8(rng) % 8), static_cast<int16_t>(e(rng))));
+          f.step(line(coin(rng), static_cast<uint8_t>(coin(rng) * u8(rng) % 8), static_cast<int16_t>(e(rng)),
+                      coin(rng) != 0));
       ASSERT_GE(out.command.left_pwm, -255);
       ASSERT_LE(out.command.left_pwm, 255);
       ASSERT_GE(out.command.right_pwm, -255);

@@ -144,3 +144,79 @@ TEST(Pid, GainsClampedToSafeRange) {
 }
 
 }  // namespace
+
+namespace {
+
+// The output limit is clamped to 0..255 (the PWM scale): a step that would
+// exceed it stops at the clamped limit.
+TEST(Pid, OutputLimitClampedToPwmScale) {
+  struct Case { int16_t limit; int16_t u_max; };
+  const Case cases[] = {{-5, 0}, {0, 0}, {1, 1}, {100, 100}, {255, 255}, {256, 255}, {1000, 255}, {32767, 255}};
+  for (const auto& c : cases) {
+    lm::Pid p;
+    p.configure({1000000, 0, 0}, 50, 50000, c.limit, false);
+    p.reset(0);
+    EXPECT_EQ(p.step(1000), c.u_max) << c.limit;
+    EXPECT_EQ(p.step(-1000), -c.u_max) << c.limit;
+  }
+}
+
+// i_term_q8(): the I term exactly, in 1/256 PWM. Ki 10 at 50 ms is 0.128 q8
+// per permille, held to 15 bits as 16777 / 2^17, so e = 0.5 adds 63 q8 per
+// step (63.999, rounded down), not 64: the same on both targets.
+TEST(Pid, IntegralInQ8) {
+  lm::Pid p;
+  p.configure({0, 10000, 0}, 50, 50000, 255, false);
+  p.reset(0);
+  for (int k = 1; k <= 4; ++k) {
+    p.step(500);
+    EXPECT_EQ(p.i_term_q8(), 63 * k) << k;
+  }
+  EXPECT_FLOAT_EQ(p.i_term_pwm(), 252.0f / 256);
+  p.reset(0);
+  EXPECT_EQ(p.i_term_q8(), 0);
+}
+
+// configure() while running is bumpless: the I term is kept, re-clamped to the
+// new Ki * limit (Ki = 0 drops it).
+TEST(Pid, ReconfigureKeepsOrReclampsTheIntegral) {
+  constexpr int32_t kKept = -1;
+  struct Case { int32_t new_ki_milli; int32_t new_limit_milli; int32_t i_q8; };
+  // Ki 10 for 20 steps of e = 1 at 50 ms: I ~ 10 PWM (20 x 127 q8).
+  const Case cases[] = {
+      {10000, 50000, kKept},  // unchanged
+      {20000, 50000, kKept},  // a larger Ki: no jump
+      {10000, 500, 1280},     // limit 0.5 unit-s: |I| <= 10 * 0.5 = 5 PWM, exactly
+      {1000, 50000, kKept},   // Ki 1: limit 50 PWM, still above 10
+      {100, 50000, 1280},     // Ki 0.1: |I| <= 5 PWM
+      {0, 50000, 0},          // Ki 0 drops it
+  };
+  for (const auto& c : cases) {
+    lm::Pid p;
+    p.configure({0, 10000, 0}, 50, 50000, 255, false);
+    p.reset(0);
+    for (int k = 0; k < 20; ++k) p.step(1000);
+    const int32_t before = p.i_term_q8();
+    ASSERT_EQ(before, 20 * 127);
+    p.configure({0, c.new_ki_milli, 0}, 50, c.new_limit_milli, 255, false);
+    EXPECT_EQ(p.i_term_q8(), c.i_q8 == kKept ? before : c.i_q8) << c.new_ki_milli << " " << c.new_limit_milli;
+  }
+}
+
+// make_gain: num / den to 15 significant bits; apply_gain rounds toward -infinity.
+TEST(Pid, GainTable) {
+  struct Case { uint32_t num, den; int16_t x; int32_t product; };
+  const Case cases[] = {
+      {1, 1, 1000, 1000}, {1, 2, 1001, 500}, {1, 2, -1001, -501}, {3, 4, 400, 300},
+      {1, 3, 300, 99},    // 1/3 to 15 bits is a hair below
+      {40000, 1, 1, 32767},  // >= 2^15 saturates
+      {0, 7, 1000, 0},
+  };
+  for (const auto& c : cases) {
+    const lm::Gain g = lm::make_gain(c.num, c.den);
+    EXPECT_LT(g.mantissa, 0x8000);
+    EXPECT_EQ(lm::apply_gain(g, c.x), c.product) << c.num << "/" << c.den << " x " << c.x;
+  }
+}
+
+}  // namespace

@@ -66,18 +66,18 @@ TEST(Ultrasonic, DebounceCountsConsecutiveNearSamples) {
   const lm::Range none{lm::RangeStatus::NoEcho, 0};
   d.add(near, 200);
   d.add(near, 200);
-  EXPECT_EQ(d.streak(), 2);
+  EXPECT_EQ(d.count(), 2);
   d.add(far, 200);
-  EXPECT_EQ(d.streak(), 0);
+  EXPECT_EQ(d.count(), 0);
   d.add(near, 200);
   d.add(none, 200);  // a dropout breaks the run
-  EXPECT_EQ(d.streak(), 0);
+  EXPECT_EQ(d.count(), 0);
   d.add({lm::RangeStatus::TooClose, 0}, 200);  // closer than 2 cm is near
-  EXPECT_EQ(d.streak(), 1);
+  EXPECT_EQ(d.count(), 1);
   d.add({lm::RangeStatus::Ok, 200}, 200);  // exactly at threshold is not near
-  EXPECT_EQ(d.streak(), 0);
+  EXPECT_EQ(d.count(), 0);
   for (int i = 0; i < 300; ++i) d.add(near, 200);
-  EXPECT_EQ(d.streak(), 255);  // saturates
+  EXPECT_EQ(d.count(), 255);  // saturates
 }
 
 }  // namespace
@@ -92,15 +92,99 @@ TEST(Ultrasonic, DebounceForgivesShortGapsWhenAsked) {
   d.add(near, 200, 1);
   d.add(near, 200, 1);
   d.add(none, 200, 1);  // one gap: forgiven, not counted
-  EXPECT_EQ(d.streak(), 2);
+  EXPECT_EQ(d.count(), 2);
   d.add(near, 200, 1);
-  EXPECT_EQ(d.streak(), 3);
+  EXPECT_EQ(d.count(), 3);
   d.add(none, 200, 1);
   d.add(fault, 200, 1);  // two in a row: the run is broken
-  EXPECT_EQ(d.streak(), 0);
+  EXPECT_EQ(d.count(), 0);
   d.add(near, 200, 1);
   d.add({lm::RangeStatus::Ok, 900}, 200, 1);  // a far sample always breaks it
-  EXPECT_EQ(d.streak(), 0);
+  EXPECT_EQ(d.count(), 0);
+}
+
+}  // namespace
+
+namespace {
+
+// Window mode: near pings among the last n, whatever the others were.
+TEST(Ultrasonic, DebounceWindowCountsNearAmongTheLastN) {
+  const lm::Range near{lm::RangeStatus::Ok, 150};
+  const lm::Range far{lm::RangeStatus::Ok, 900};
+  const lm::Range none{lm::RangeStatus::NoEcho, 0};
+  struct Step { lm::Range r; uint8_t count; };
+  // window 3 (tuned): a box answering every other ping is still counted.
+  const Step steps[] = {
+      {near, 1}, {far, 1}, {near, 2}, {none, 1}, {near, 2}, {near, 2}, {near, 3}, {near, 3},
+      {far, 2},  {far, 1}, {far, 0},  {{lm::RangeStatus::TooClose, 0}, 1}, {{lm::RangeStatus::Fault, 0}, 1},
+  };
+  lm::ObstacleDebounce d;
+  int i = 0;
+  for (const auto& st : steps) {
+    d.add(st.r, 200, 0, 3);
+    EXPECT_EQ(d.count(), st.count) << "ping " << i++;
+  }
+}
+
+// The window length, from 1 to 8 (and larger taken as 8), after an alternating run.
+TEST(Ultrasonic, DebounceWindowLengthTable) {
+  const lm::Range near{lm::RangeStatus::Ok, 150};
+  const lm::Range far{lm::RangeStatus::Ok, 900};
+  struct Case { uint8_t window, count; };
+  const Case cases[] = {{1, 1}, {2, 1}, {3, 2}, {4, 2}, {5, 3}, {7, 4}, {8, 4}, {9, 4}, {255, 4}};
+  for (const auto& c : cases) {
+    lm::ObstacleDebounce d;
+    for (int i = 0; i < 20; ++i) d.add(i % 2 ? near : far, 200, 0, c.window);  // the last one near
+    EXPECT_EQ(d.count(), c.count) << int(c.window);
+  }
+}
+
+// In window mode `forgive` plays no part: gaps are simply not near.
+TEST(Ultrasonic, DebounceWindowIgnoresForgive) {
+  const lm::Range near{lm::RangeStatus::Ok, 150};
+  const lm::Range none{lm::RangeStatus::NoEcho, 0};
+  lm::ObstacleDebounce d;
+  d.add(near, 200, 5, 3);
+  d.add(none, 200, 5, 3);
+  d.add(none, 200, 5, 3);
+  EXPECT_EQ(d.count(), 1);
+  d.add(none, 200, 5, 3);
+  EXPECT_EQ(d.count(), 0);
+}
+
+// last_clear(): the latest ping measured a distance that was not near.
+TEST(Ultrasonic, LastClearTable) {
+  struct Case { lm::Range r; bool clear; };
+  const Case cases[] = {
+      {{lm::RangeStatus::Ok, 900}, true},    {{lm::RangeStatus::Ok, 200}, true},  // at threshold: not near
+      {{lm::RangeStatus::Ok, 199}, false},   {{lm::RangeStatus::TooClose, 0}, false},
+      {{lm::RangeStatus::TooFar, 0}, true},  {{lm::RangeStatus::NoEcho, 0}, false},
+      {{lm::RangeStatus::Fault, 0}, false},
+  };
+  for (const uint8_t window : {0, 3}) {
+    for (const auto& c : cases) {
+      lm::ObstacleDebounce d;
+      d.add({lm::RangeStatus::Ok, 900}, 200, 0, window);  // clear before
+      d.add(c.r, 200, 0, window);
+      EXPECT_EQ(d.last_clear(), c.clear) << int(c.r.status) << " " << c.r.distance_mm << " window " << int(window);
+    }
+  }
+  lm::ObstacleDebounce d;
+  EXPECT_FALSE(d.last_clear());  // nothing measured yet
+  d.add({lm::RangeStatus::Ok, 900}, 200);
+  d.reset();
+  EXPECT_FALSE(d.last_clear());
+  EXPECT_EQ(d.count(), 0);
+}
+
+// reset() empties the window too.
+TEST(Ultrasonic, DebounceResetClearsTheWindow) {
+  lm::ObstacleDebounce d;
+  for (int i = 0; i < 3; ++i) d.add({lm::RangeStatus::Ok, 150}, 200, 0, 3);
+  ASSERT_EQ(d.count(), 3);
+  d.reset();
+  d.add({lm::RangeStatus::Ok, 900}, 200, 0, 3);
+  EXPECT_EQ(d.count(), 0);
 }
 
 }  // namespace
