@@ -1,0 +1,294 @@
+#include "core/auto_cal.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/robot_model.h"
+#include "spin_sim.h"
+
+namespace {
+
+using Step = lm::AutoCal::Step;
+using lm_test::SpinSim;
+
+// `cal auto` on a simulated robot that spins over a straight line: the
+// procedure under test, the robot and line it measures, and what it writes.
+struct CalRun {
+  lm::Config cfg = lm::tuned_config();
+  lm::Robot robot = lm::nominal_robot();
+  lm::Calibrator samples;
+  lm::Calibration levels = lm::default_calibration();
+  lm::AutoCal cal;
+  SpinSim sim;
+  int ticks = 0;
+  lm::AutoCal::Drive last{};
+
+  CalRun(double slow_ms, double fast_ms) : sim(slow_ms, fast_ms, lm::nominal_robot().cal_pwm, lm::nominal_robot().cal_fast_pwm) {}
+
+  void start() { cal.start(cfg, &robot, &samples, &levels); }
+  // One tick of the turns: the sim's readings in, its robot driven by the answer.
+  lm::AutoCal::Drive tick() {
+    uint16_t l[5], r[5];
+    sim.samples(l, r);
+    last = cal.tick(sim.level(true), sim.level(false), l, r, 5, 0, true);
+    sim.drive(last.command, cfg.tick_ms);
+    ++ticks;
+    return last;
+  }
+  // start(), then both turns: the step they end in (Straight when all went well).
+  Step turns() {
+    start();
+    run_while(Step::Slow);
+    run_while(Step::Fast);
+    return cal.step();
+  }
+  // Ticks until the step is no longer s (or max); -1 if it stays.
+  int run_while(Step s, int max = 5000) {
+    for (int k = 1; k <= max; ++k) {
+      tick();
+      if (cal.step() != s) return k;
+    }
+    return -1;
+  }
+};
+
+// The slow turn spins left at cal_pwm, the fast one right at cal_fast_pwm.
+TEST(AutoCal, TurnsLeftSlowThenRightFast) {
+  CalRun run(3000, 1500);
+  run.start();
+  EXPECT_EQ(run.cal.step(), Step::Slow);
+  EXPECT_TRUE(run.cal.running());
+  lm::AutoCal::Drive d = run.tick();
+  EXPECT_FALSE(d.follow);
+  EXPECT_EQ(d.command, (lm::MotorCommand{-70, 70, false}));
+  ASSERT_GT(run.run_while(Step::Slow), 0);
+  ASSERT_EQ(run.cal.step(), Step::Fast);
+  d = run.tick();
+  EXPECT_EQ(d.command, (lm::MotorCommand{140, -140, false}));
+}
+
+// The turn times it measures, for robots slower and faster than the nominal
+// one: within two ticks per turn (each crossing is known to a tick).
+TEST(AutoCal, MeasuresTheTurnTimes) {
+  struct Case { double slow_ms, fast_ms; uint16_t tick_ms; };
+  const Case cases[] = {{3000, 1500, 20}, {2781, 1195, 20}, {4000, 2500, 20}, {2000, 900, 20}, {3000, 1500, 10}};
+  for (const auto& c : cases) {
+    CalRun run(c.slow_ms, c.fast_ms);
+    run.cfg.tick_ms = c.tick_ms;
+    run.start();
+    const int slow = run.run_while(Step::Slow);
+    ASSERT_GT(slow, 0) << c.slow_ms;
+    EXPECT_NEAR(run.robot.spin_slow_ms, c.slow_ms, 2.0 * c.tick_ms) << c.slow_ms << " at " << c.tick_ms << " ms";
+    // It spun at least one turn (both sensors twice over the line) and ended
+    // with the robot about aligned with the line, a quarter turn at most.
+    EXPECT_GE(slow * c.tick_ms, c.slow_ms);
+    EXPECT_LE(std::fabs(run.sim.heading_to_line_deg()), 90.0) << c.slow_ms;
+    ASSERT_EQ(run.cal.step(), Step::Fast);
+    ASSERT_GT(run.run_while(Step::Fast), 0);
+    EXPECT_NEAR(run.robot.spin_fast_ms, c.fast_ms, 2.0 * c.tick_ms) << c.fast_ms << " at " << c.tick_ms << " ms";
+    EXPECT_LE(std::fabs(run.sim.heading_to_line_deg()), 90.0) << c.fast_ms;
+    EXPECT_EQ(run.cal.step(), Step::Straight) << lm::cal_status_name(run.cal.check().status);
+  }
+}
+
+// The measured timing predicts the robot's turns (robot_model.h): 90 degrees
+// at a duty between the two, in ticks, as the true robot would take.
+TEST(AutoCal, MeasuredTimingPredictsTurns) {
+  CalRun run(3200, 1400);
+  ASSERT_EQ(run.turns(), Step::Straight);
+  for (const uint8_t pwm : {70, 100, 140}) {
+    const double true_ticks = 90 / (run.sim.rate_deg_ms(pwm) * run.cfg.tick_ms);
+    EXPECT_NEAR(lm::turn_ticks(run.robot, 90, pwm, run.cfg.tick_ms), true_ticks, 0.03 * true_ticks + 1) << int(pwm);
+  }
+}
+
+// The levels: each sensor's white and black means from the samples near its
+// extremes, verified and written when the fast turn ends.
+TEST(AutoCal, WritesVerifiedLevels) {
+  CalRun run(3000, 1500);
+  run.start();
+  run.run_while(Step::Slow);
+  EXPECT_EQ(run.levels.left.white, lm::default_calibration().left.white);  // not yet
+  run.run_while(Step::Fast);
+  ASSERT_EQ(run.cal.step(), Step::Straight);
+  EXPECT_EQ(run.cal.check().status, lm::CalStatus::Ok);
+  for (const lm::SensorCal& s : {run.levels.left, run.levels.right}) {
+    EXPECT_NEAR(s.white, SpinSim::kWhite, 1);
+    EXPECT_LE(s.black, SpinSim::kBlack + 2);  // samples within span/8 of the top
+    EXPECT_GE(s.black, SpinSim::kBlack - (SpinSim::kBlack - SpinSim::kWhite) / 8);
+  }
+  for (uint8_t i = 0; i < 2; ++i) {
+    EXPECT_GE(run.samples.white(i).count(), lm::AutoCal::limits().samples);
+    EXPECT_GE(run.samples.black(i).count(), lm::AutoCal::limits().samples);
+  }
+  EXPECT_EQ(&run.cal.calibrator(), &run.samples);
+  // Entering STRAIGHT: follow the line at avoid_pwm.
+  EXPECT_TRUE(run.last.follow);
+  EXPECT_EQ(run.last.pwm, run.cfg.avoid_pwm);
+}
+
+// STRAIGHT: kStraightMs of following; the mean controller output is the trim
+// (right minus left, of the speed: 2 u / avoid_pwm) and the robot is measured.
+TEST(AutoCal, StraightGivesTheTrimFromTheMeanOutput) {
+  struct Case { int16_t u; int16_t trim_lo, trim_hi; };
+  // A running mean over 75 ticks: at least the sign and most of the size.
+  const Case cases[] = {{0, 0, 0}, {5, 60, 100}, {-5, -100, -60}, {10, 160, 200}, {-20, -400, -320}};
+  for (const auto& c : cases) {
+    CalRun run(3000, 1500);
+    ASSERT_EQ(run.turns(), Step::Straight);
+    const uint16_t slow_ms = run.robot.spin_slow_ms;
+    int k = 0;
+    lm::AutoCal::Drive d{};
+    for (; k < 1000 && run.cal.running(); ++k) {
+      d = run.cal.tick(400, 150, nullptr, nullptr, 0, c.u, true);
+      if (run.cal.running()) {
+        ASSERT_TRUE(d.follow);
+        ASSERT_EQ(d.pwm, run.cfg.avoid_pwm);
+      }
+    }
+    EXPECT_EQ(k, lm::AutoCal::kStraightMs / run.cfg.tick_ms);  // 75 ticks
+    EXPECT_EQ(run.cal.step(), Step::Done);
+    EXPECT_FALSE(run.cal.running());
+    EXPECT_FALSE(d.follow);
+    EXPECT_EQ(d.command, lm::kCoast);
+    EXPECT_GE(run.robot.trim_permille, c.trim_lo) << c.u;
+    EXPECT_LE(run.robot.trim_permille, c.trim_hi) << c.u;
+    EXPECT_EQ(run.robot.measured, 1);
+    EXPECT_EQ(run.robot.spin_slow_ms, slow_ms);  // the timing stays
+  }
+}
+
+// Suspected core bug (core/src/auto_cal.cpp, STRAIGHT): the "running mean" of
+// u starts at 0 and has a 32-tick time constant, but the straight lasts 75
+// ticks, so it reaches only 1 - (31/32)^75 = 91 % of a steady u, and the >> 5
+// then floors it: a steady u = 20 at avoid_pwm 100 (trim 400) gives 360. The
+// trim under-corrects by a tenth or more on every `cal auto`. Expected: the
+// trim of a steady u, within one PWM step of u (20 permille at PWM 100).
+TEST(AutoCal, DISABLED_TrimOfASteadyOutputIsUnbiased) {
+  for (const int16_t u : {5, 10, 20, -20}) {
+    CalRun run(3000, 1500);
+    ASSERT_EQ(run.turns(), Step::Straight);
+    for (int k = 0; k < 1000 && run.cal.running(); ++k) run.cal.tick(400, 150, nullptr, nullptr, 0, u, true);
+    ASSERT_EQ(run.cal.step(), Step::Done);
+    EXPECT_NEAR(run.robot.trim_permille, lm::trim_from_output(run.cfg, run.cfg.avoid_pwm, u), 20) << u;
+  }
+}
+
+// Suspected core bug (core/src/auto_cal.cpp, AutoCal::track): samples are
+// sorted into white and black as soon as hi >= lo + 100, i.e. in the middle of
+// the first rise onto the line, while the high extreme is still growing: the
+// grey readings of that rise are within span/8 of the `hi` of their own tick,
+// so they go to the black accumulator (64 samples, never dropped). Any sensor
+// spot that takes more than one tick to cross the line's edge does that: here
+// a 1 mm blur (2 mm of edge; the spin moves the sensor ~2.6 mm per tick) makes
+// the right sensor's black sigma 81 LSB and the turn ends Refused (noisy). With
+// sampling only once the sensor is armed (after the span-setting crossing) the
+// same run verifies Ok with sigma 1.4. (With a 3 mm blur it is still noisy:
+// ramp samples within span/8 = 81 LSB of an extreme against the 8 LSB rule.)
+TEST(AutoCal, DISABLED_BlurredEdgeStillVerifies) {
+  CalRun run(3000, 1500);
+  run.sim.blur_mm = 1;
+  run.turns();
+  EXPECT_EQ(run.cal.step(), Step::Straight) << lm::cal_status_name(run.cal.check().status);
+  EXPECT_LT(run.samples.black(1).sigma_x10(), 80);
+}
+
+// A straight that loses the line fails (LostLine); the turn timing measured
+// before it is kept, the trim is not touched.
+TEST(AutoCal, LostLineOnTheStraight) {
+  CalRun run(3000, 1500);
+  run.robot.trim_permille = 33;
+  ASSERT_EQ(run.turns(), Step::Straight);
+  for (int k = 0; k < 10; ++k) run.cal.tick(400, 150, nullptr, nullptr, 0, 5, true);
+  const lm::AutoCal::Drive d = run.cal.tick(150, 150, nullptr, nullptr, 0, 5, false);
+  EXPECT_EQ(run.cal.step(), Step::LostLine);
+  EXPECT_FALSE(run.cal.running());
+  EXPECT_FALSE(d.follow);
+  EXPECT_EQ(d.command, lm::kCoast);
+  EXPECT_EQ(run.robot.trim_permille, 33);
+  EXPECT_EQ(run.robot.measured, 0);
+  EXPECT_NEAR(run.robot.spin_slow_ms, 3000, 40);
+  EXPECT_NEAR(run.robot.spin_fast_ms, 1500, 40);
+  // It stays stopped: further ticks coast.
+  EXPECT_EQ(run.cal.tick(400, 150, nullptr, nullptr, 0, 5, true).command, lm::kCoast);
+}
+
+// No line under the robot: the turn fails after kTurnTimeoutMs (NoLine), the
+// robot's timing untouched.
+TEST(AutoCal, NoLineTimesOut) {
+  struct Case { uint16_t tick_ms; int ticks; };
+  const Case cases[] = {{20, 600}, {50, 240}, {10, 1200}};
+  for (const auto& c : cases) {
+    CalRun run(3000, 1500);
+    run.cfg.tick_ms = c.tick_ms;
+    run.sim.offset_mm = 500;  // half a metre beside the line: white all round
+    run.start();
+    EXPECT_EQ(run.run_while(Step::Slow), c.ticks) << c.tick_ms;
+    EXPECT_EQ(run.cal.step(), Step::NoLine);
+    EXPECT_FALSE(run.cal.running());
+    EXPECT_EQ(run.last.command, lm::kCoast);
+    EXPECT_EQ(run.robot.spin_slow_ms, lm::nominal_robot().spin_slow_ms);
+    EXPECT_EQ(run.robot.measured, 0);
+    EXPECT_EQ(run.levels.left.white, lm::default_calibration().left.white);
+  }
+}
+
+// A line that only one sensor ever crosses is no measurement either.
+TEST(AutoCal, OneSensorCrossingIsNotEnough) {
+  CalRun run(3000, 1500);
+  run.start();
+  const uint16_t still[5] = {150, 151, 149, 150, 150};
+  int k = 0;
+  for (; k < 2000 && run.cal.running(); ++k) {
+    uint16_t l[5], r[5];
+    run.sim.samples(l, r);
+    const lm::AutoCal::Drive d = run.cal.tick(run.sim.level(true), 150, l, still, 5, 0, true);
+    run.sim.drive(d.command, run.cfg.tick_ms);
+  }
+  EXPECT_EQ(run.cal.step(), Step::NoLine);
+  EXPECT_EQ(k, 600);
+}
+
+// Levels that fail verification refuse the result (Refused), with the reason.
+TEST(AutoCal, NoisyLevelsAreRefused) {
+  CalRun run(3000, 1500);
+  run.start();
+  int k = 0;
+  for (; k < 2000 && run.cal.running(); ++k) {
+    uint16_t l[5], r[5];
+    run.sim.samples(l, r);
+    for (int i = 0; i < 5; ++i) l[i] = static_cast<uint16_t>(l[i] + (i % 2 ? 30 : -30));  // sigma ~30 LSB
+    const lm::AutoCal::Drive d = run.cal.tick(run.sim.level(true), run.sim.level(false), l, r, 5, 0, true);
+    run.sim.drive(d.command, run.cfg.tick_ms);
+  }
+  EXPECT_EQ(run.cal.step(), Step::Refused);
+  EXPECT_EQ(run.cal.check().status, lm::CalStatus::Noisy);
+  EXPECT_EQ(run.cal.check().sensor, 0);
+  EXPECT_EQ(run.levels.left.white, lm::default_calibration().left.white);  // not written
+}
+
+TEST(AutoCal, StopAndIdle) {
+  lm::AutoCal idle;
+  EXPECT_EQ(idle.step(), Step::Idle);
+  EXPECT_FALSE(idle.running());
+  CalRun run(3000, 1500);
+  run.start();
+  run.tick();
+  run.cal.stop();
+  EXPECT_FALSE(run.cal.running());
+  EXPECT_EQ(run.tick().command, lm::kCoast);
+  // start() again clears the samples.
+  run.start();
+  EXPECT_EQ(run.samples.white(0).count(), 0);
+  EXPECT_EQ(run.cal.step(), Step::Slow);
+}
+
+TEST(AutoCal, LimitsAreLooserOnCountOnly) {
+  const lm::CalLimits l = lm::AutoCal::limits();
+  EXPECT_EQ(l.samples, 16);
+  EXPECT_EQ(l.max_sigma_lsb, lm::CalLimits{}.max_sigma_lsb);
+  EXPECT_EQ(l.min_contrast_lsb, lm::CalLimits{}.min_contrast_lsb);
+}
+
+}  // namespace

@@ -1,0 +1,172 @@
+#include "core/robot_model.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+// The nominal robot: one turn in 2781 ms at PWM 70 (129 deg/s), in 1195 ms at
+// PWM 140 (301 deg/s), 14 cm wheel track.
+const lm::Robot kNominal = lm::nominal_robot();
+
+lm::Robot with_trim(int16_t trim_permille) {
+  lm::Robot r = kNominal;
+  r.trim_permille = trim_permille;
+  return r;
+}
+
+// w(p): the straight line through (70, 360/2.781 s) and (140, 360/1.195 s),
+// 0 at and below the dead band (~17 PWM).
+TEST(RobotModel, SpinRateTable) {
+  struct Case { uint8_t pwm; int32_t deg_s; };
+  const Case cases[] = {
+      {70, 129},   // 360000 / 2781
+      {140, 301},  // 360000 / 1195
+      {54, 90},    // the paper's turn duty: ~90 degrees in 1 s
+      {100, 202},
+      {255, 583},  // extrapolated
+      {18, 2},
+      {17, 0},     // the dead band
+      {0, 0},      // never negative
+  };
+  for (const auto& c : cases) EXPECT_EQ(lm::spin_rate_deg_s(kNominal, c.pwm), c.deg_s) << int(c.pwm);
+}
+
+TEST(RobotModel, SpinRateEdgeCases) {
+  lm::Robot same = kNominal;
+  same.cal_fast_pwm = same.cal_pwm;  // one duty measured: a constant rate
+  EXPECT_EQ(lm::spin_rate_deg_s(same, 200), 129);
+  lm::Robot unmeasured = kNominal;
+  unmeasured.spin_slow_ms = 0;
+  unmeasured.spin_fast_ms = 0;
+  EXPECT_EQ(lm::spin_rate_deg_s(unmeasured, 100), 0);
+  lm::Robot swapped = kNominal;  // fast duty given first: the same line
+  swapped.cal_pwm = 140;
+  swapped.cal_fast_pwm = 70;
+  swapped.spin_slow_ms = 1195;
+  swapped.spin_fast_ms = 2781;
+  EXPECT_EQ(lm::spin_rate_deg_s(swapped, 70), 129);
+  EXPECT_EQ(lm::spin_rate_deg_s(swapped, 140), 301);
+}
+
+// Ticks for an angle: deg / (w tick), rounded, at least 1; 0 for 0; 0xFFFF
+// when the duty does not turn the robot; at most 0xFFFE otherwise.
+TEST(RobotModel, TurnTicksTable) {
+  struct Case { uint16_t deg; uint8_t pwm; uint16_t tick_ms; uint16_t ticks; };
+  const Case cases[] = {
+      {90, 54, 50, 20},       // the paper: 1 s
+      {90, 54, 20, 50},       // tuned tick: still 1 s
+      {360, 70, 20, 140},     // one turn at cal_pwm: 2.8 s (2781 ms)
+      {360, 140, 20, 60},     // one turn at cal_fast_pwm: 1.2 s (1195 ms)
+      {180, 140, 20, 30},
+      {0, 140, 20, 0},        // 0 skips the phase
+      {1, 140, 20, 1},        // less than half a tick: still one
+      {90, 10, 20, 0xFFFF},   // below the dead band: never gets there
+      {90, 54, 0, 1000},      // tick 0 taken as 1 ms
+      {65535, 18, 1000, 32768},
+      {65535, 18, 10, 0xFFFE},  // capped below the "never" value
+  };
+  for (const auto& c : cases)
+    EXPECT_EQ(lm::turn_ticks(kNominal, c.deg, c.pwm, c.tick_ms), c.ticks)
+        << c.deg << " deg at " << int(c.pwm) << ", " << c.tick_ms << " ms";
+}
+
+// Ticks for a distance: v(p) = w(p) pi/180 track/2; at PWM 100 the nominal
+// robot's wheels make 246 mm/s, at 140 367 mm/s (docs/twin.md: 0.369 m/s).
+TEST(RobotModel, MoveTicksTable) {
+  lm::Robot wide = kNominal;
+  wide.wheel_track_mm = 280;  // the same turn rate on twice the track: twice the wheel speed
+  struct Case { const lm::Robot* r; uint16_t mm; uint8_t pwm; uint16_t tick_ms; uint16_t ticks; };
+  const Case cases[] = {
+      {&kNominal, 124, 100, 50, 10},  // the paper's reverse: 0.5 s
+      {&kNominal, 100, 100, 50, 8},   // the paper's forward: 0.4 s
+      {&kNominal, 80, 100, 20, 16},   // tuned reverse
+      {&kNominal, 220, 100, 20, 45},  // tuned aside
+      {&kNominal, 450, 100, 20, 91},  // tuned pass
+      {&kNominal, 367, 140, 1000, 1},
+      {&kNominal, 3670, 140, 100, 100},
+      {&kNominal, 0, 100, 20, 0},
+      {&kNominal, 100, 10, 20, 0xFFFF},
+      {&wide, 124, 100, 50, 5},
+  };
+  for (const auto& c : cases)
+    EXPECT_EQ(lm::move_ticks(*c.r, c.mm, c.pwm, c.tick_ms), c.ticks)
+        << c.mm << " mm at " << int(c.pwm) << ", " << c.tick_ms << " ms, track " << c.r->wheel_track_mm;
+}
+
+// left x (1 - t/2), right x (1 + t/2), t = trim / 1000, clamped to +-255;
+// the brake flag is kept.
+TEST(RobotModel, TrimTable) {
+  struct Case { int16_t trim; lm::MotorCommand in, out; };
+  const Case cases[] = {
+      {0, {150, 150, false}, {150, 150, false}},
+      {100, {100, 100, false}, {95, 105, false}},
+      {100, {-100, -100, false}, {-95, -105, false}},  // reversing: the same wheel faster
+      {-200, {150, 150, false}, {165, 135, false}},
+      {500, {200, 200, false}, {150, 250, false}},
+      {100, {255, 255, false}, {243, 255, false}},     // right clamped at 255
+      {-500, {-255, -255, false}, {-255, -192, false}},
+      {100, {-54, 54, false}, {-52, 56, false}},       // truncated toward zero
+      {300, {0, 0, true}, {0, 0, true}},               // a brake stays a brake
+  };
+  for (const auto& c : cases) {
+    EXPECT_EQ(lm::trimmed(with_trim(c.trim), c.in), c.out)
+        << c.trim << ": " << c.in.left_pwm << "," << c.in.right_pwm;
+  }
+}
+
+TEST(RobotModel, StraightIsBothWheelsTrimmed) {
+  struct Case { int16_t trim; int16_t pwm; lm::MotorCommand out; };
+  const Case cases[] = {{0, 100, {100, 100, false}},
+                        {100, 100, {95, 105, false}},
+                        {100, -100, {-95, -105, false}},
+                        {-100, 0, {0, 0, false}}};
+  for (const auto& c : cases) EXPECT_EQ(lm::straight(with_trim(c.trim), c.pwm), c.out) << c.trim << " " << c.pwm;
+}
+
+// The trim a run implies: steering toward the line, v_R - v_L = 2u, so
+// t = 2 u / base (x1000), clamped to +-500; the printed sign flips it.
+TEST(RobotModel, TrimFromOutputTable) {
+  const lm::Config toward = lm::tuned_config();
+  const lm::Config printed = lm::paper_config();
+  struct Case { const lm::Config* c; uint8_t base; int16_t mean_u; int16_t trim; };
+  const Case cases[] = {
+      {&toward, 100, 5, 100},     // u = +5 held the line: the right wheel must run 10 % faster
+      {&toward, 100, -5, -100},
+      {&toward, 150, 3, 40},
+      {&toward, 100, 0, 0},
+      {&toward, 100, 30, 500},    // clamped
+      {&toward, 100, -300, -500},
+      {&toward, 0, 5, 0},         // no speed: no trim
+      {&printed, 100, 5, -100},   // v_L = base + u: the other wheel
+  };
+  for (const auto& c : cases)
+    EXPECT_EQ(lm::trim_from_output(*c.c, c.base, c.mean_u), c.trim)
+        << int(c.base) << " " << c.mean_u << " steer " << int(c.c->steer_toward);
+}
+
+// The trim found from u drives the same wheel difference open loop: the
+// command the controller gave on the straight, v_L = base - u, v_R = base + u.
+TEST(RobotModel, TrimReproducesTheControllersWheelDifference) {
+  const lm::Config cfg = lm::tuned_config();
+  for (const int16_t u : {-20, -7, 0, 4, 15}) {
+    const lm::Robot r = with_trim(lm::trim_from_output(cfg, 100, u));
+    const lm::MotorCommand c = lm::straight(r, 100);
+    EXPECT_NEAR(c.right_pwm - c.left_pwm, 2 * u, 1) << u;
+  }
+}
+
+// Suspected core bug (core/src/robot_model.cpp, move_ticks): the wheel speed
+// w * track * 355 is formed in int32 before the division by 40680, and it
+// overflows (undefined behaviour; UBSan: "signed integer overflow") once
+// w * track > 6.05e6. Settings the firmware accepts reach that: cal_pwm 20,
+// cal_fast_pwm 21 (params.cpp: 20..255 each), spin_ms 30000 and spin_fast_ms
+// 100 (100..30000), track 500 (50..500) extrapolate to 839604 deg/s at PWM
+// 255. Physically absurd, but reachable by `set`; the result is then garbage
+// (the product wraps). Expected: a very fast robot needs the minimum, 1 tick.
+TEST(RobotModel, DISABLED_MoveTicksDoesNotOverflowAtLegalSettings) {
+  const lm::Robot r{30000, 100, 0, 500, 20, 21, 0, 0};
+  ASSERT_EQ(lm::spin_rate_deg_s(r, 255), 839604);
+  EXPECT_EQ(lm::move_ticks(r, 100, 255, 20), 1);
+}
+
+}  // namespace
