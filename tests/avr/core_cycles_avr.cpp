@@ -120,10 +120,10 @@ int main() {
 
   lm::Calibration cal = lm::default_calibration();
   lm::LineEstimator est;
-  est.configure(lm::LineMode::Weighted, cal);
+  est.configure(lm::LineMode::Weighted, cal, 20);
   est.reset();
   TIME("line_weighted", sink16 = est.update(420, 150).error_permille);
-  est.configure(lm::LineMode::Binary, cal);
+  est.configure(lm::LineMode::Binary, cal, 20);
   TIME("line_binary", sink16 = est.update(420, 150).error_permille);
 
   TIME("mix", sink16 = lm::mix(150, static_cast<int16_t>(e / 4), true, 80).left_pwm);
@@ -134,21 +134,23 @@ int main() {
   TIME("speed_of_sound", sink16 = static_cast<int16_t>(lm::speed_of_sound_cm_s(temperature_dc)));
 
   const lm::Config cfg = lm::tuned_config();
+  const lm::Robot robot = lm::nominal_robot();
   lm::ObstacleFsm fsm;
-  fsm.configure(cfg);
+  fsm.configure(cfg, robot);
   fsm.start(lm::State::Follow);
-  TIME("fsm_step_follow", sink16 = fsm.step({true, 100, 0}).command.left_pwm);
+  TIME("fsm_step_follow", sink16 = fsm.step({true, 100, 0, true}).command.left_pwm);
   fsm.start(lm::State::Recover);
-  TIME("fsm_step_recover", sink16 = fsm.step({false, 0, 0}).command.left_pwm);
+  TIME("fsm_step_recover", sink16 = fsm.step({false, 0, 0, false}).command.left_pwm);
 
   lm::Pilot pilot;
-  pilot.configure(cfg, cal);
-  pilot.start();
+  pilot.configure(cfg, cal, robot);
+  pilot.start(lm::Pilot::Mode::Follow);
   const uint16_t l[5] = {420, 418, 425, 419, 421};
   const uint16_t r[5] = {150, 151, 149, 152, 150};
   const lm::EchoSample echo{lm::EchoStatus::Ok, 5828};
-  TIME("pilot_tick", sink16 = pilot.tick({l, r, 5, &echo, 1}).command.left_pwm);
-  TIME("pilot_tick_again", sink16 = pilot.tick({l, r, 5, &echo, 1}).command.left_pwm);
+  lm::PilotOutputs out;
+  TIME("pilot_tick", pilot.tick({l, r, 5, &echo, 1}, out); sink16 = out.command.left_pwm);
+  TIME("pilot_tick_again", pilot.tick({l, r, 5, &echo, 1}, out); sink16 = out.command.left_pwm);
 
   put("C done\n");
   for (;;) {
