@@ -14,10 +14,14 @@ constexpr uint8_t kTestPwm = 120;      // bring-up: each motor at this duty...
 constexpr uint16_t kTestStepMs = 600;  // ...this long, each way
 constexpr uint16_t kSensorsMs = 3000;  // `test sensors`: readings for this long, 4 per second
 
+// "PORF", "BORF,WDRF", "-" for none.
 void put_reset_flags(Text& t, uint8_t flags) {
   if (flags == 0) t.put('-');
-  for (uint8_t i = 0; i < 4; ++i)
-    if (flags & (1 << i)) t.put_flash(flash_string_at(LM_F("PORF \0EXTRF \0BORF \0WDRF "), i, 4));
+  for (uint8_t i = 0; i < 4; ++i) {
+    if (!(flags & (1 << i))) continue;
+    t.put_flash(flash_string_at(LM_F("PORF\0EXTRF\0BORF\0WDRF"), i, 4));
+    if ((flags & 0x0F) >> (i + 1)) t.put(',');
+  }
 }
 
 }  // namespace
@@ -47,6 +51,7 @@ void App::apply_settings() {
 
 void App::stop_now() {
   pilot_.stop();
+  cal_.cancel();
   test_ = Test::None;
   const MotorCommand coast = kCoast;  // a copy on the stack: kCoast's address would put it in .data (RAM)
   board::motors_write(coast);         // now, not at the next tick

@@ -30,6 +30,8 @@ class CalSession {
   // save_after: a verified result is to be saved (the button's calibration).
   void begin(Phase phase, bool save_after);
   bool save_after() const { return save_after_; }
+  // `stop`: the samples so far are dropped, the levels unchanged.
+  void cancel() { phase_ = Phase::Idle; }
   // One tick's samples. Verified: *cal holds the new levels.
   Outcome add(const uint16_t* left, const uint16_t* right, uint8_t n, Calibration* cal);
   Outcome outcome() const { return outcome_; }

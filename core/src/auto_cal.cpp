@@ -62,8 +62,17 @@ uint16_t AutoCal::half_turns_ms() const {
   return static_cast<uint16_t>(ticks * cfg_->tick_ms);  // (a + b) / 2 * 2
 }
 
+void AutoCal::steered(int16_t u_pwm) {
+  if (step_ != Step::Straight) return;
+  // The ticks that follow are 1 .. end - 1; the last kTrimTicks of them count.
+  const uint16_t end = ms_to_ticks(kStraightMs, cfg_->tick_ms);
+  if (ticks_ + kTrimTicks < end || turn_ticks_ >= kTrimTicks) return;
+  u_sum_ = static_cast<int16_t>(u_sum_ + u_pwm);
+  ++turn_ticks_;
+}
+
 AutoCal::Drive AutoCal::tick(uint16_t left, uint16_t right, const uint16_t* raw_l, const uint16_t* raw_r, uint8_t n,
-                             int16_t u_pwm, bool line_seen) {
+                             bool line_seen) {
   Drive d{false, 0, kCoast};
   if (!running()) return d;
   if (ticks_ < 0xFFFF) ++ticks_;
@@ -72,9 +81,11 @@ AutoCal::Drive AutoCal::tick(uint16_t left, uint16_t right, const uint16_t* raw_
       step_ = Step::LostLine;
       return d;
     }
-    u_mean_x32_ = static_cast<int16_t>(u_mean_x32_ + u_pwm - (u_mean_x32_ >> 5));
     if (ticks_ >= ms_to_ticks(kStraightMs, cfg_->tick_ms)) {
-      robot_->trim_permille = trim_from_output(*cfg_, cfg_->avoid_pwm, static_cast<int16_t>(u_mean_x32_ >> 5));
+      const int16_t n_sum = turn_ticks_ ? static_cast<int16_t>(turn_ticks_) : 1;
+      // Rounded to nearest, not towards zero.
+      const int16_t half = u_sum_ < 0 ? static_cast<int16_t>(-n_sum / 2) : static_cast<int16_t>(n_sum / 2);
+      robot_->trim_permille = trim_from_output(*cfg_, cfg_->avoid_pwm, static_cast<int16_t>((u_sum_ + half) / n_sum));
       robot_->measured = 1;
       step_ = Step::Done;
       return d;
@@ -105,7 +116,8 @@ AutoCal::Drive AutoCal::tick(uint16_t left, uint16_t right, const uint16_t* raw_
       }
       step_ = Step::Straight;  // the levels are written (verify)
       ticks_ = 0;
-      u_mean_x32_ = 0;
+      turn_ticks_ = 0;
+      u_sum_ = 0;
       d.follow = true;
       d.pwm = cfg_->avoid_pwm;
       return d;

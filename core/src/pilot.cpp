@@ -76,7 +76,7 @@ void Pilot::follow(PilotOutputs& out, uint8_t base_pwm, bool reset, bool reacqui
 void Pilot::run_auto_cal(const PilotInputs& in, PilotOutputs& out) {
   AutoCal& a = proc_.cal;
   const AutoCal::Drive d =
-      a.tick(out.left_filtered, out.right_filtered, in.left_adc, in.right_adc, in.adc_count, out.u_pwm, out.line.seen);
+      a.tick(out.left_filtered, out.right_filtered, in.left_adc, in.right_adc, in.adc_count, out.line.seen);
   if (d.follow) {
     const bool first = !was_following_;
     if (first) {  // the levels are new: the robot is on the line, about between its sensors
@@ -84,6 +84,7 @@ void Pilot::run_auto_cal(const PilotInputs& in, PilotOutputs& out) {
       estimator_.reset();
     }
     follow(out, d.pwm, first, false);
+    a.steered(out.u_pwm);
   } else {
     out.command = d.command;
   }

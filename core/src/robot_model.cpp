@@ -29,8 +29,11 @@ uint16_t turn_ticks(const Robot& r, uint16_t deg, uint8_t pwm, uint16_t tick_ms)
 }
 
 uint16_t move_ticks(const Robot& r, uint16_t mm, uint8_t pwm, uint16_t tick_ms) {
-  // v = w pi/180 track/2 = w track 355 / (360 * 113) mm/s (pi ~ 355/113)
-  const int32_t v = spin_rate_deg_s(r, pwm) * r.wheel_track_mm * 355 / 40680;
+  // v = w pi/180 track/2 = w track 355 / (360 * 113) mm/s (pi ~ 355/113).
+  // w is capped at 10000 deg/s (28 turns a second, far past any robot) so the
+  // product fits int32 whatever `set` allowed.
+  const int32_t w = spin_rate_deg_s(r, pwm);
+  const int32_t v = (w > 10000 ? 10000 : w) * r.wheel_track_mm * 355 / 40680;
   return ticks_for(mm, v, tick_ms);
 }
 

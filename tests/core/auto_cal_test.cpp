@@ -31,9 +31,15 @@ struct CalRun {
   lm::AutoCal::Drive tick() {
     uint16_t l[5], r[5];
     sim.samples(l, r);
-    last = cal.tick(sim.level(true), sim.level(false), l, r, 5, 0, true);
+    last = cal.tick(sim.level(true), sim.level(false), l, r, 5, true);
     sim.drive(last.command, cfg.tick_ms);
     ++ticks;
+    return last;
+  }
+  // One tick of the straight: the line seen or not, the controller's answer u.
+  lm::AutoCal::Drive straight(int16_t u, bool seen = true) {
+    last = cal.tick(400, 150, nullptr, nullptr, 0, seen);
+    if (last.follow) cal.steered(u);
     return last;
   }
   // start(), then both turns: the step they end in (Straight when all went well).
@@ -141,7 +147,7 @@ TEST(AutoCal, StraightGivesTheTrimFromTheMeanOutput) {
     int k = 0;
     lm::AutoCal::Drive d{};
     for (; k < 1000 && run.cal.running(); ++k) {
-      d = run.cal.tick(400, 150, nullptr, nullptr, 0, c.u, true);
+      d = run.straight(c.u);
       if (run.cal.running()) {
         ASSERT_TRUE(d.follow);
         ASSERT_EQ(d.pwm, run.cfg.avoid_pwm);
@@ -159,34 +165,26 @@ TEST(AutoCal, StraightGivesTheTrimFromTheMeanOutput) {
   }
 }
 
-// Suspected core bug (core/src/auto_cal.cpp, STRAIGHT): the "running mean" of
-// u starts at 0 and has a 32-tick time constant, but the straight lasts 75
-// ticks, so it reaches only 1 - (31/32)^75 = 91 % of a steady u, and the >> 5
-// then floors it: a steady u = 20 at avoid_pwm 100 (trim 400) gives 360. The
-// trim under-corrects by a tenth or more on every `cal auto`. Expected: the
-// trim of a steady u, within one PWM step of u (20 permille at PWM 100).
-TEST(AutoCal, DISABLED_TrimOfASteadyOutputIsUnbiased) {
+// The trim is the mean of u over the straight's last ticks, rounded: a steady
+// u gives its own trim within one PWM step (20 permille at PWM 100). (A running
+// mean from 0 with a 32-tick time constant reached only 91 % of it in 75 ticks.)
+TEST(AutoCal, TrimOfASteadyOutputIsUnbiased) {
   for (const int16_t u : {5, 10, 20, -20}) {
     CalRun run(3000, 1500);
     ASSERT_EQ(run.turns(), Step::Straight);
-    for (int k = 0; k < 1000 && run.cal.running(); ++k) run.cal.tick(400, 150, nullptr, nullptr, 0, u, true);
+    for (int k = 0; k < 1000 && run.cal.running(); ++k) run.straight(u);
     ASSERT_EQ(run.cal.step(), Step::Done);
     EXPECT_NEAR(run.robot.trim_permille, lm::trim_from_output(run.cfg, run.cfg.avoid_pwm, u), 20) << u;
   }
 }
 
-// Suspected core bug (core/src/auto_cal.cpp, AutoCal::track): samples are
-// sorted into white and black as soon as hi >= lo + 100, i.e. in the middle of
-// the first rise onto the line, while the high extreme is still growing: the
-// grey readings of that rise are within span/8 of the `hi` of their own tick,
-// so they go to the black accumulator (64 samples, never dropped). Any sensor
-// spot that takes more than one tick to cross the line's edge does that: here
-// a 1 mm blur (2 mm of edge; the spin moves the sensor ~2.6 mm per tick) makes
-// the right sensor's black sigma 81 LSB and the turn ends Refused (noisy). With
-// sampling only once the sensor is armed (after the span-setting crossing) the
-// same run verifies Ok with sigma 1.4. (With a 3 mm blur it is still noisy:
-// ramp samples within span/8 = 81 LSB of an extreme against the 8 LSB rule.)
-TEST(AutoCal, DISABLED_BlurredEdgeStillVerifies) {
+// Samples are taken only once a sensor is armed (after the crossing that set
+// its span): the grey readings of the first rise onto the line, near a `hi`
+// still growing, would go to the black accumulator. With a 1 mm blur (2 mm of
+// edge; the spin moves the sensor ~2.6 mm per tick) the turn still verifies.
+// (With a 3 mm blur it is noisy: ramp samples within span/8 = 81 LSB of an
+// extreme against the 8 LSB rule.)
+TEST(AutoCal, BlurredEdgeStillVerifies) {
   CalRun run(3000, 1500);
   run.sim.blur_mm = 1;
   run.turns();
@@ -200,8 +198,8 @@ TEST(AutoCal, LostLineOnTheStraight) {
   CalRun run(3000, 1500);
   run.robot.trim_permille = 33;
   ASSERT_EQ(run.turns(), Step::Straight);
-  for (int k = 0; k < 10; ++k) run.cal.tick(400, 150, nullptr, nullptr, 0, 5, true);
-  const lm::AutoCal::Drive d = run.cal.tick(150, 150, nullptr, nullptr, 0, 5, false);
+  for (int k = 0; k < 10; ++k) run.straight(5);
+  const lm::AutoCal::Drive d = run.straight(5, false);
   EXPECT_EQ(run.cal.step(), Step::LostLine);
   EXPECT_FALSE(run.cal.running());
   EXPECT_FALSE(d.follow);
@@ -211,7 +209,7 @@ TEST(AutoCal, LostLineOnTheStraight) {
   EXPECT_NEAR(run.robot.spin_slow_ms, 3000, 40);
   EXPECT_NEAR(run.robot.spin_fast_ms, 1500, 40);
   // It stays stopped: further ticks coast.
-  EXPECT_EQ(run.cal.tick(400, 150, nullptr, nullptr, 0, 5, true).command, lm::kCoast);
+  EXPECT_EQ(run.straight(5).command, lm::kCoast);
 }
 
 // No line under the robot: the turn fails after kTurnTimeoutMs (NoLine), the
@@ -243,7 +241,7 @@ TEST(AutoCal, OneSensorCrossingIsNotEnough) {
   for (; k < 2000 && run.cal.running(); ++k) {
     uint16_t l[5], r[5];
     run.sim.samples(l, r);
-    const lm::AutoCal::Drive d = run.cal.tick(run.sim.level(true), 150, l, still, 5, 0, true);
+    const lm::AutoCal::Drive d = run.cal.tick(run.sim.level(true), 150, l, still, 5, true);
     run.sim.drive(d.command, run.cfg.tick_ms);
   }
   EXPECT_EQ(run.cal.step(), Step::NoLine);
@@ -259,7 +257,7 @@ TEST(AutoCal, NoisyLevelsAreRefused) {
     uint16_t l[5], r[5];
     run.sim.samples(l, r);
     for (int i = 0; i < 5; ++i) l[i] = static_cast<uint16_t>(l[i] + (i % 2 ? 30 : -30));  // sigma ~30 LSB
-    const lm::AutoCal::Drive d = run.cal.tick(run.sim.level(true), run.sim.level(false), l, r, 5, 0, true);
+    const lm::AutoCal::Drive d = run.cal.tick(run.sim.level(true), run.sim.level(false), l, r, 5, true);
     run.sim.drive(d.command, run.cfg.tick_ms);
   }
   EXPECT_EQ(run.cal.step(), Step::Refused);

@@ -463,9 +463,8 @@ TEST(ObstacleFsm, NeverEmitsPwmOutsideRange) {
     c.avoid_pass_mm = static_cast<uint16_t>(u16(rng) % 500);
     c.avoid_tries = static_cast<uint8_t>(u8(rng) % 4);
     lm::Robot r = lm::nominal_robot();
-    // Within the firmware's ranges (track 50..500 mm, turns 0.5..10 s), with the
-    // two duties at least 30 apart (closer ones can overflow the robot model:
-    // robot_model_test.cpp, DISABLED_MoveTicksDoesNotOverflowAtLegalSettings).
+    // Within the firmware's ranges (track 50..500 mm, turns 0.5..10 s), the two
+    // duties at least 30 apart.
     r.wheel_track_mm = static_cast<uint16_t>(50 + u16(rng) % 451);
     r.trim_permille = static_cast<int16_t>(u16(rng) % 1001 - 500);
     r.spin_slow_ms = static_cast<uint16_t>(500 + u16(rng) % 9501);

@@ -308,13 +308,15 @@ TEST(Pilot, SilentSonarIsAFault) {
   EXPECT_EQ(out.fault, lm::Fault::Sonar);
 }
 
-// SEARCH spins: a sensor that does not change while the robot turns is stuck.
+// SEARCH spins: a sensor that does not change while its partner sweeps the
+// floor's shades (white all along: the line stays lost) is stuck.
 TEST(Pilot, StuckSensorWhileSearchingIsAFault) {
   Rig rig(lm::tuned_config());
-  const uint16_t flat[5] = {100, 100, 100, 100, 100};
+  const uint16_t flat[5] = {80, 80, 80, 80, 80};
+  const uint16_t pale[5] = {290, 290, 290, 290, 290};  // 24 % black: not the line
   lm::PilotOutputs out{};
   int k = 0;
-  for (; k < 1000 && out.stopped == Stop::None; ++k) rig.pilot.tick({flat, flat, 5, nullptr, 0}, out);
+  for (; k < 1000 && out.stopped == Stop::None; ++k) rig.pilot.tick({flat, (k / 5) % 2 ? pale : flat, 5, nullptr, 0}, out);
   EXPECT_EQ(out.stopped, Stop::Fault);
   EXPECT_EQ(out.fault, lm::Fault::LeftStuck);
   EXPECT_EQ(k, 15 + 26 + 47);  // SEARCH entered on tick 41 turns from then: the 48th turning tick
@@ -447,14 +449,11 @@ TEST(Pilot, AutoCalThroughThePilot) {
   EXPECT_EQ(rig.pilot.shown(), lm::RunState::Idle);
 }
 
-// Suspected core bug (core/src/pilot.cpp, Pilot::tick / run_auto_cal): tick()
-// sets out.u_pwm = 0 before the mode switch, and run_auto_cal() hands
-// out.u_pwm to AutoCal::tick() before follow() computes it, so the straight's
-// running mean only ever sees 0 and `cal auto` always writes trim 0, whatever
-// the controller had to do to hold the line. Here the line's edge stays under
-// the left sensor for the whole straight (u > 0 every tick, about +20 PWM),
-// so the trim must be positive (AutoCal alone gives it: auto_cal_test.cpp).
-TEST(Pilot, DISABLED_AutoCalTrimComesFromTheControllerOutput) {
+// The straight's trim comes from the controller's output of each tick
+// (AutoCal::steered after follow()), not the 0 out.u_pwm starts a tick with.
+// Here the line's edge stays under the left sensor for the whole straight (u
+// > 0 every tick, about +20 PWM), so the trim must be positive.
+TEST(Pilot, AutoCalTrimComesFromTheControllerOutput) {
   AutoCalRig rig;
   rig.run();
   ASSERT_EQ(rig.out.stopped, Stop::CalDone);

@@ -155,17 +155,13 @@ TEST(RobotModel, TrimReproducesTheControllersWheelDifference) {
   }
 }
 
-// Suspected core bug (core/src/robot_model.cpp, move_ticks): the wheel speed
-// w * track * 355 is formed in int32 before the division by 40680, and it
-// overflows (undefined behaviour; UBSan: "signed integer overflow") once
-// w * track > 6.05e6. Settings the firmware accepts reach that: cal_pwm 20,
-// cal_fast_pwm 21 (params.cpp: 20..255 each), spin_ms 30000 and spin_fast_ms
-// 100 (100..30000), track 500 (50..500) extrapolate to 839604 deg/s at PWM
-// 255. Physically absurd, but reachable by `set`; the result is then garbage
-// (the product wraps). Expected: a very fast robot needs the minimum, 1 tick.
-TEST(RobotModel, DISABLED_MoveTicksDoesNotOverflowAtLegalSettings) {
+// Settings `set` accepts (cal_pwm 20, cal_fast_pwm 21, spin_ms 30000,
+// spin_fast_ms 100, track 500) extrapolate to 843192 deg/s at PWM 255; w *
+// track * 355 would overflow int32 (UBSan: signed integer overflow). The rate
+// is capped for the distance: a very fast robot needs the minimum, 1 tick.
+TEST(RobotModel, MoveTicksDoesNotOverflowAtLegalSettings) {
   const lm::Robot r{30000, 100, 0, 500, 20, 21, 0, 0};
-  ASSERT_EQ(lm::spin_rate_deg_s(r, 255), 839604);
+  ASSERT_EQ(lm::spin_rate_deg_s(r, 255), 12 + (3600 - 12) * (255 - 20));  // 843192
   EXPECT_EQ(lm::move_ticks(r, 100, 255, 20), 1);
 }
 

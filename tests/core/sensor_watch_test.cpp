@@ -38,7 +38,8 @@ struct Watch {
     w.configure(tick_ms);
     w.reset();
   }
-  Fault tick(const Tick& t) { return w.tick(t.left, t.right, 5, t.u_pwm, t.following, t.turning, t.pings, t.faulted); }
+  lm::Calibration cal = lm::default_calibration();  // thresholds 475
+  Fault tick(const Tick& t) { return w.tick(t.left, t.right, 5, cal, t.u_pwm, t.following, t.turning, t.pings, t.faulted); }
   // Ticks until a fault (or max); -1 if none. *f receives it.
   int ticks_until_fault(const Tick& t, Fault* f, int max = 2000) {
     for (int k = 1; k <= max; ++k)
@@ -50,7 +51,7 @@ struct Watch {
 TEST(SensorWatch, LiveSensorsRaiseNothing) {
   Watch w;
   Fault f = Fault::None;
-  Tick t = live(150, 800);
+  Tick t = live(150, 300);  // both white: a quiet floor under a turning robot is no fault
   t.turning = true;
   t.u_pwm = 254;
   t.pings = 1;
@@ -95,8 +96,13 @@ TEST(SensorWatch, RailNeedsEverySampleAndEveryTick) {
   EXPECT_EQ(Watch().ticks_until_fault(six, &f, 200), -1);  // 6 is not the rail
 }
 
-// Readings within 1 LSB for a second of turning: stuck (4 x 250 ms of turning ticks).
-TEST(SensorWatch, StuckWhileTurningAfterOneSecond) {
+// Tick k of a turn: the partner of a stuck sensor sweeps floor (150) and line
+// (800), five ticks each.
+void sweep(uint16_t* v, int k) { fill(v, (k / 5) % 2 ? 800 : 150); }
+
+// A second of turning (4 x 250 ms of turning ticks) with readings within 1 LSB
+// while the partner swung by 200 or more: stuck.
+TEST(SensorWatch, StillWhileThePartnerSwingsIsStuck) {
   struct Case { uint16_t tick_ms; bool left; int ticks; Fault fault; };
   const Case cases[] = {{20, true, 48, Fault::LeftStuck},
                         {20, false, 48, Fault::RightStuck},
@@ -109,9 +115,38 @@ TEST(SensorWatch, StuckWhileTurningAfterOneSecond) {
     uint16_t* v = c.left ? t.left : t.right;
     for (int i = 0; i < 5; ++i) v[i] = static_cast<uint16_t>(400 + i % 2);  // 400, 401: within 1 LSB
     Fault f = Fault::None;
-    EXPECT_EQ(w.ticks_until_fault(t, &f), c.ticks) << c.tick_ms;
+    int k = 0;
+    for (; k < 2000 && f == Fault::None; ++k) {
+      sweep(c.left ? t.right : t.left, k);
+      f = w.tick(t);
+    }
+    EXPECT_EQ(k, c.ticks) << c.tick_ms;
     EXPECT_EQ(f, c.fault);
   }
+}
+
+// A sensor that reads black (at or above its threshold) through a second of
+// turning is stuck, whatever its noise: a turn sweeps it over the floor.
+TEST(SensorWatch, BlackAllAlongATurnIsStuck) {
+  for (const bool left : {true, false}) {
+    Watch w;
+    Tick t = live(left ? 900 : 150, left ? 150 : 900);
+    t.turning = true;
+    Fault f = Fault::None;
+    EXPECT_EQ(w.ticks_until_fault(t, &f), 48);
+    EXPECT_EQ(f, left ? Fault::LeftStuck : Fault::RightStuck);
+  }
+  // Its threshold, from the calibration: 475 is black at the default levels...
+  Watch at;
+  Tick t = live(150, 150);
+  fill(t.left, 475);
+  t.turning = true;
+  Fault f = Fault::None;
+  EXPECT_EQ(at.ticks_until_fault(t, &f), 48);
+  // ...and white when the calibration puts the threshold above it.
+  Watch higher;
+  higher.cal.left = lm::SensorCal{300, 700};
+  EXPECT_EQ(higher.ticks_until_fault(t, &f, 1000), -1);
 }
 
 TEST(SensorWatch, NotStuckWhenNotTurningOrWhenMoving) {
@@ -119,17 +154,34 @@ TEST(SensorWatch, NotStuckWhenNotTurningOrWhenMoving) {
   Tick still = live();
   fill(still.left, 400);
   still.turning = false;  // a robot driving straight over uniform floor
-  EXPECT_EQ(Watch().ticks_until_fault(still, &f, 1000), -1);
-  Tick two = still;
-  two.turning = true;
-  for (int i = 0; i < 5; ++i) two.left[i] = static_cast<uint16_t>(400 + (i % 3));  // 2 LSB apart
-  EXPECT_EQ(Watch().ticks_until_fault(two, &f, 1000), -1);
+  Watch straight;
+  for (int k = 0; k < 1000; ++k) {
+    sweep(still.right, k);
+    ASSERT_EQ(straight.tick(still), Fault::None) << k;
+  }
+  // Both quiet while turning: a plain floor, no fault.
+  Tick quiet = live();
+  fill(quiet.left, 400);
+  quiet.turning = true;
+  EXPECT_EQ(Watch().ticks_until_fault(quiet, &f, 1000), -1);
+  // 2 LSB apart while the partner swings: not stuck.
+  Tick two = quiet;
+  for (int i = 0; i < 5; ++i) two.left[i] = static_cast<uint16_t>(400 + (i % 3));
+  Watch w2;
+  for (int k = 0; k < 1000; ++k) {
+    sweep(two.right, k);
+    ASSERT_EQ(w2.tick(two), Fault::None) << k;
+  }
   // Turning ticks count toward the second even with straight ticks between.
   Watch w;
   Tick turning = still;
   turning.turning = true;
   int k = 0;
-  for (; k < 1000 && f == Fault::None; ++k) f = w.tick(k % 2 ? turning : still);
+  for (f = Fault::None; k < 1000 && f == Fault::None; ++k) {
+    Tick t = k % 2 ? turning : still;
+    sweep(t.right, k);
+    f = w.tick(t);
+  }
   EXPECT_EQ(f, Fault::LeftStuck);
   EXPECT_EQ(k, 96);  // the 48th turning tick
 }
@@ -273,7 +325,7 @@ TEST(SensorWatch, NoSamplesNoSensorFault) {
   lm::SensorWatch w;
   w.configure(20);
   w.reset();
-  for (int k = 0; k < 100; ++k) ASSERT_EQ(w.tick(nullptr, nullptr, 0, 0, true, false, 0, 0), Fault::None) << k;
+  for (int k = 0; k < 100; ++k) ASSERT_EQ(w.tick(nullptr, nullptr, 0, lm::default_calibration(), 0, true, false, 0, 0), Fault::None) << k;
 }
 
 }  // namespace

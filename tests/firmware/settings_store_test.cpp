@@ -22,7 +22,7 @@ TEST_F(SettingsStoreTest, BootWithErasedEepromUsesDefaultsAndSaysSo) {
   app.boot(lm::kResetPowerOn);
   const auto lines = fake.lines();
   ASSERT_EQ(lines.size(), 2u);
-  EXPECT_EQ(lines[0], "# LineMaster 0.2.0 reset=PORF ");
+  EXPECT_EQ(lines[0], "# LineMaster 0.2.0 reset=PORF");
   EXPECT_EQ(lines[1], "# eeprom: empty, using built-in defaults");
   EXPECT_EQ(app.settings().config.kp_milli, lm::tuned_config().kp_milli);
   EXPECT_EQ(fake.tick_ms, lm::tuned_config().tick_ms);
@@ -36,7 +36,7 @@ TEST_F(SettingsStoreTest, BootLoadsAValidRecord) {
   store(s);
   app.boot(lm::kResetWatchdog);
   const auto lines = fake.lines();
-  EXPECT_EQ(lines[0], "# LineMaster 0.2.0 reset=WDRF ");
+  EXPECT_EQ(lines[0], "# LineMaster 0.2.0 reset=WDRF");
   EXPECT_EQ(lines[1], "# eeprom: ok, settings loaded");
   EXPECT_EQ(app.settings().config.base_pwm, 111);
   EXPECT_EQ(app.settings().robot.wheel_track_mm, 120);

@@ -26,7 +26,7 @@ lm::PilotOutputs following() {
   p.line.error_permille = 371;
   p.u_pwm = -37;
   p.state = lm::State::Follow;
-  p.running = true;
+  p.shown = lm::RunState::Follow;
   p.command = {113, 187, false};
   return p;
 }
@@ -44,6 +44,7 @@ std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> cells;
   std::string cell;
   for (char c : line) {
+    if (c == '\r') continue;  // rows end in CRLF
     if (c == ',' || c == '\n') {
       cells.push_back(cell);
       cell.clear();
@@ -55,7 +56,7 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 TEST(Telemetry, HeaderNamesTheDocumentedColumns) {
-  EXPECT_EQ(header(), "t_ms,raw_l,raw_r,filt_l,filt_r,echo_us,dist_mm,state,seen,err,u,pwm_l,pwm_r,dir\n");
+  EXPECT_EQ(header(), "t_ms,raw_l,raw_r,filt_l,filt_r,echo_us,dist_mm,state,seen,err,u,pwm_l,pwm_r,dir\r\n");
 }
 
 TEST(Telemetry, RowHasOneCellPerHeaderColumn) {
@@ -65,7 +66,7 @@ TEST(Telemetry, RowHasOneCellPerHeaderColumn) {
 }
 
 TEST(Telemetry, FollowingRow) {
-  EXPECT_EQ(row(following()), "2450,415,158,412,160,-,1234,FOLLOW,1,371,-37,113,187,FF\n");
+  EXPECT_EQ(row(following()), "2450,415,158,412,160,-,1234,FOLLOW,1,371,-37,113,187,FF\r\n");
 }
 
 TEST(Telemetry, EchoCellListsEveryPingOfTheTick) {
@@ -128,8 +129,14 @@ TEST(Telemetry, StateCellIsIdleWhenStopped) {
   for (const Case& c : cases) {
     lm::PilotOutputs p = following();
     p.state = c.state;
-    p.running = c.running;
+    p.shown = lm::run_state(c.state, c.running);
     EXPECT_EQ(split(row(p))[7], c.cell);
+  }
+  // `cal auto` and `tune` show their own names, whatever the FSM's state.
+  for (const lm::RunState shown : {lm::RunState::Cal, lm::RunState::Tune}) {
+    lm::PilotOutputs p = following();
+    p.shown = shown;
+    EXPECT_EQ(split(row(p))[7], lm::run_state_text(shown));
   }
 }
 
@@ -173,18 +180,19 @@ TEST(Telemetry, SignedErrorAndOutput) {
 }
 
 // Every field at its widest fits the tick's 112-byte buffer (app.cpp), with
-// three pings (hal::kEchoPerTick) in the tick.
+// two pings (hal::kEchoPerTick) in the tick.
 TEST(Telemetry, WidestRowFitsTheTicksBuffer) {
   lm::PilotOutputs p = following();
   p.left_filtered = p.right_filtered = 1023;
   p.range = {lm::RangeStatus::Ok, 4000};
   p.state = lm::State::Recover;
+  p.shown = lm::RunState::Recover;
   p.line.error_permille = -1000;
   p.u_pwm = -255;
   p.command = {-255, -255, false};
-  const std::vector<lm::EchoSample> echoes(3, lm::EchoSample{lm::EchoStatus::Ok, 25000});
+  const std::vector<lm::EchoSample> echoes(2, lm::EchoSample{lm::EchoStatus::Ok, 25000});
   const std::string r = row(p, echoes, 4294967295u, 1023, 1023);
-  EXPECT_EQ(r, "4294967295,1023,1023,1023,1023,25000;25000;25000,>4000;>4000;>4000,RECOVER,1,-1000,-255,255,255,RR\n");
+  EXPECT_EQ(r, "4294967295,1023,1023,1023,1023,25000;25000,>4000;>4000,RECOVER,1,-1000,-255,255,255,RR\r\n");
   EXPECT_LT(r.size() + 1, 112u);
 }
 

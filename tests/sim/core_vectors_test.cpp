@@ -23,7 +23,7 @@ std::map<std::string, uint32_t> g_host;
 TEST(CoreVectors, AvrAndHostAgree) {
   g_host.clear();
   lm::run_core_vectors([](const char* name, uint32_t hash) { g_host[name] = hash; });
-  ASSERT_EQ(g_host.size(), 10u);
+  ASSERT_EQ(g_host.size(), 14u);
 
   lmsim::Mcu mcu(std::string(LM_AVR_BIN_DIR) + "/core_vectors.elf");
   lmsim::UartLink uart(mcu);

@@ -78,14 +78,13 @@ TEST_F(FirmwareTest, SteersTowardTheSideThatSeesBlack) {
 }
 
 // Paper: 3 samples < 20 cm -> DETECT, 2 more -> AVOID: stop 1 s, reverse
-// 0.5 s, turn left 1 s, forward 10 cm; each duration within one tick.
+// 0.5 s, turn left 1 s, forward 10 cm; each duration within one tick. The
+// `paper` configuration states them as 124 mm, 90 deg and 100 mm, which the
+// nominal robot's turn timing (core/config.h) makes 0.5 s, 1 s and 0.4 s.
 TEST_F(FirmwareTest, PaperObstacleSequenceAndDurations) {
-  // The paper's manoeuvre: no bypass phases, forward "10 cm" = 0.4 s at PWM 100.
-  EXPECT_EQ(board.command("set return_ms 0"), "OK return_ms=0");
-  EXPECT_EQ(board.command("set pass_ms 0"), "OK pass_ms=0");
-  EXPECT_EQ(board.command("set forward_ms 400"), "OK forward_ms=400");
+  EXPECT_EQ(board.command("defaults paper"), "OK defaults paper (calibration and robot kept; save to keep)");
   board.start_streaming();
-  board.ir.set_mv(kEdgeMv, kWhiteMv);
+  board.ir.set_mv(kBlackMv, kWhiteMv);  // binary (paper): the left sensor on the line
   board.command("go");
   board.run_ms(500);
   const double t_obstacle = now_ms();
@@ -134,6 +133,7 @@ TEST_F(FirmwareTest, ObstacleGoneDuringDetectReturnsToFollow) {
 }
 
 TEST_F(FirmwareTest, LineLostForMoreThanTenSamplesSearchesAtPwm100) {
+  board.command("defaults paper");
   board.start_streaming();
   board.ir.set_mv(kBlackMv, kWhiteMv);  // the line under the left sensor...
   board.command("go");
@@ -167,13 +167,16 @@ TEST_F(FirmwareTest, CalibrationOverSerialSurvivesAReset) {
   const size_t from = board.uart.lines().size();
   board.mcu.external_reset();
   ASSERT_TRUE(board.wait_for("# eeprom: ok, settings loaded", 500, from));
-  EXPECT_EQ(board.uart.find("# LineMaster 0.1.0 reset=EXTRF", from).size(), 1u);
+  EXPECT_EQ(board.uart.find("# LineMaster 0.2.0 reset=EXTRF", from).size(), 1u);
   EXPECT_EQ(board.command("cal"), "OK cal l=122/818/470 r=132/777/454 src=eeprom");
 }
 
-// No serial line at all: the push-button on D8 calibrates and saves, the
-// LED on D13 says it worked, and a long press starts.
-TEST_F(FirmwareTest, ButtonCalibratesSavesAndStarts) {
+// No serial line at all: a short press on the push-button (D8) starts `cal
+// auto` (the robot spins left at cal_pwm), a press while it runs stops it,
+// and a long press starts. On the bench the sensors see no line, so a
+// calibration left alone ends refused, with the LED blinking. (The whole
+// calibration, spinning over a line and saved, is tests/sim/twin.)
+TEST_F(FirmwareTest, ButtonStartsAndStopsCalAutoAndALongPressGoes) {
   auto press_ms = [this](double ms) {
     board.button.set_down(true);
     board.run_ms(ms);
@@ -187,41 +190,44 @@ TEST_F(FirmwareTest, ButtonCalibratesSavesAndStarts) {
   };
   board.run_ms(500);
   EXPECT_TRUE(board.uart.find("# button").empty()) << "a released button does nothing";
-  board.ir.set_mv(600, 650);
+  board.ir.set_mv(kWhiteMv, kWhiteMv);
   size_t from = board.uart.lines().size();
   press_ms(200);
-  ASSERT_TRUE(board.wait_for("OK cal white l=122 sd=0.0 r=132 sd=0.0", 1000, from));
-  EXPECT_EQ(board.uart.find("# button: cal white", from).size(), 1u);
-  board.ir.set_mv(4000, 3800);
-  from = board.uart.lines().size();
-  press_ms(200);
-  ASSERT_TRUE(board.wait_for("OK cal verified l=122/818/470 r=132/777/454 (saving)", 1000, from));
+  EXPECT_EQ(board.uart.find("# button: cal auto", from).size(), 1u);
+  board.run_ms(200);
+  EXPECT_LT(board.bridge.command().left, 0) << "spinning left";
+  EXPECT_EQ(board.bridge.command().right, -board.bridge.command().left);
+  board.button.set_down(true);
+  board.run_ms(60);  // two ticks down, and the motors stop with the second
+  EXPECT_EQ(board.uart.find("# button: stop", from).size(), 1u);
+  EXPECT_EQ(board.bridge.command(), lmsim::WheelCommand{});
+  board.button.set_down(false);
   board.run_ms(100);
-  EXPECT_TRUE(led()) << "steady after a verified calibration";
-  ASSERT_TRUE(board.wait_for("OK saved", 1000, from));
-  board.run_ms(2500);
-  EXPECT_FALSE(led());
+  EXPECT_EQ(board.command("status").rfind("OK state=IDLE", 0), 0u);
 
+  // Left alone over a plain floor: refused after the turn's time-out, LED blinking.
   from = board.uart.lines().size();
-  board.mcu.external_reset();
-  ASSERT_TRUE(board.wait_for("# eeprom: ok, settings loaded", 500, from));
-  EXPECT_EQ(board.command("cal"), "OK cal l=122/818/470 r=132/777/454 src=eeprom");
-
-  // After the reset the button reads released again: a short press is short.
   press_ms(200);
-  EXPECT_EQ(board.uart.find("# button: cal white", from).size(), 1u);
-  EXPECT_TRUE(board.uart.find("# button: go", from).empty());
-  board.run_ms(1000);
+  ASSERT_TRUE(board.wait_for("ERR cal auto", 14000, from));
+  EXPECT_EQ(board.bridge.command(), lmsim::WheelCommand{});
+  bool on = false, off = false;
+  for (int i = 0; i < 40; ++i) {
+    board.run_ms(25);
+    (led() ? on : off) = true;
+  }
+  EXPECT_TRUE(on && off) << "blinking: refused";
+  EXPECT_NE(board.command("cal").find("src=default"), std::string::npos) << "levels unchanged";
+
   board.ir.set_mv(kEdgeMv, kWhiteMv);
+  from = board.uart.lines().size();
   press_ms(1200);
   EXPECT_EQ(board.uart.find("# button: go", from).size(), 1u);
   board.run_ms(200);
   EXPECT_GT(board.bridge.command().left + board.bridge.command().right, 0) << "running";
   board.button.set_down(true);
-  board.run_ms(110);  // two ticks down, and the motors stop with the second
+  board.run_ms(60);
   EXPECT_EQ(board.uart.find("# button: stop", from).size(), 1u);
-  EXPECT_EQ(board.bridge.command().left, 0);
-  EXPECT_EQ(board.bridge.command().right, 0);
+  EXPECT_EQ(board.bridge.command(), lmsim::WheelCommand{});
 }
 
 // The deepest stack the firmware reaches (a `load` while streaming, with a
@@ -252,7 +258,7 @@ TEST_F(FirmwareTest, SerialRunsAtTheConfiguredBaudRate) {
   const size_t from = board.uart.lines().size();
   const double t0 = now_ms();
   board.uart.send("params");
-  ASSERT_TRUE(board.wait_for("# th_r=", 1000, from));
+  ASSERT_TRUE(board.wait_for("# black_r=", 1000, from));
   const double listing_ms = now_ms() - t0;
   std::printf("params listing: %.1f ms\n", listing_ms);
   EXPECT_GT(listing_ms, 95.0);
@@ -292,8 +298,8 @@ TEST_F(FirmwareTest, HangEndsInWatchdogResetWithMotorsOff) {
   ASSERT_GT(board.bridge.command().left, 0);
   const size_t from = board.uart.lines().size();
   const double t_hang = now_ms();
-  EXPECT_EQ(board.command("test hang"), "OK hang: the watchdog resets in 250 ms");
-  ASSERT_TRUE(board.wait_for("# LineMaster 0.1.0 reset=WDRF", 1000, from));
+  EXPECT_EQ(board.command("test hang"), "OK hang: the watchdog stops the motors in 250 ms and resets");
+  ASSERT_TRUE(board.wait_for("# LineMaster 0.2.0 reset=WDRF", 1000, from));
   EXPECT_EQ(board.mcu.resets(), 1);
   EXPECT_EQ(board.bridge.command(), lmsim::WheelCommand{});
   const double t_off = first_change(t_hang, [](const lmsim::WheelCommand& c) { return c == lmsim::WheelCommand{}; });
@@ -324,32 +330,64 @@ TEST_F(FirmwareTest, MalformedSerialInputGetsErrAndChangesNothing) {
   EXPECT_EQ(board.command("status").rfind("OK state=IDLE", 0), 0u);
 }
 
-TEST_F(FirmwareTest, NoEchoAndStuckEchoNeverStopLineFollowing) {
+// A missing echo (nothing in range: the module's 38 ms time-out pulse) is
+// normal and never stops the line following.
+TEST_F(FirmwareTest, NoEchoNeverStopsLineFollowing) {
   board.start_streaming();
   board.ir.set_mv(kEdgeMv, kWhiteMv);
   board.command("go");
   no_echo();
-  board.run_ms(1500);
-  board.sonar.set_stuck(true);
-  board.run_ms(1500);
-  board.sonar.set_stuck(false);
-  board.sonar.set_fault(lmsim::Hcsr04::Fault::NeverAnswers);
-  board.run_ms(1500);
+  board.run_ms(3000);
   int rows = 0;
-  bool saw_stuck = false, saw_noresp = false;
   for (const auto& r : board.telemetry()) {
     if (r.row.state == lm::RunState::Idle) continue;
     ++rows;
     EXPECT_EQ(r.row.state, lm::RunState::Follow);
     EXPECT_EQ(r.row.dir, "FF");
-    for (const auto& e : r.row.echoes) {
+  }
+  EXPECT_GT(rows, 120);
+  EXPECT_GT(board.bridge.command().left, 0);
+}
+
+// A sonar that is stuck (ECHO held high) or silent (no pulse at all) is a
+// fault: with it the robot would drive into a box. The tuned firmware stops
+// within 10 pings (0.3 s) and says so; with `set watch 0` (the paper's
+// behaviour) it follows on, reporting each ping.
+TEST_F(FirmwareTest, StuckOrSilentSonarStopsTheRobotUnlessTheWatchIsOff) {
+  for (const bool stuck : {true, false}) {
+    board.start_streaming();
+    board.ir.set_mv(kEdgeMv, kWhiteMv);
+    set_distance(100);
+    board.command("go");
+    board.run_ms(300);
+    size_t from = board.uart.lines().size();
+    const double t0 = now_ms();
+    if (stuck) board.sonar.set_stuck(true);
+    else board.sonar.set_fault(lmsim::Hcsr04::Fault::NeverAnswers);
+    ASSERT_TRUE(board.wait_for("# fault: sonar not answering, stopped", 1000, from));
+    EXPECT_LT(now_ms() - t0, 450) << "10 pings at 30 ms, and the one running";
+    EXPECT_EQ(board.bridge.command(), lmsim::WheelCommand{});
+    board.sonar.set_stuck(false);
+    board.sonar.set_fault(lmsim::Hcsr04::Fault::None);
+  }
+  board.command("set watch 0");
+  board.command("go");
+  board.sonar.set_stuck(true);
+  board.run_ms(1500);
+  board.sonar.set_stuck(false);
+  board.sonar.set_fault(lmsim::Hcsr04::Fault::NeverAnswers);
+  const size_t from = board.telemetry().size();
+  board.run_ms(1500);
+  bool saw_stuck = false, saw_noresp = false;
+  for (size_t i = 0; i < board.telemetry().size(); ++i) {
+    for (const auto& e : board.telemetry()[i].row.echoes) {
       saw_stuck = saw_stuck || e.kind == lmsim::EchoField::Kind::Stuck;
-      saw_noresp = saw_noresp || e.kind == lmsim::EchoField::Kind::NoResponse;
+      saw_noresp = saw_noresp || (i >= from && e.kind == lmsim::EchoField::Kind::NoResponse);
     }
   }
-  EXPECT_GT(rows, 80);
   EXPECT_TRUE(saw_stuck) << "a stuck ECHO line is reported";
   EXPECT_TRUE(saw_noresp) << "a silent module is reported";
+  EXPECT_EQ(state(), "FOLLOW");
   EXPECT_GT(board.bridge.command().left, 0);
 }
 

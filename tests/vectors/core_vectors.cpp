@@ -304,7 +304,10 @@ void sensor_watch(VectorSink sink, Rng& rng) {
       }
       const uint8_t pings = static_cast<uint8_t>(rng.range(0, 2));
       const uint8_t faulted = static_cast<uint8_t>(rng.range(0, 3) == 0 ? 0 : pings);
-      const Fault f = w.tick(l, r, static_cast<uint8_t>(rng.range(0, 5)), static_cast<int16_t>(rng.range(-300, 300)),
+      const uint16_t white = static_cast<uint16_t>(rng.range(50, 400));
+      const Calibration cal{SensorCal{white, static_cast<uint16_t>(white + rng.range(100, 600))},
+                            SensorCal{white, static_cast<uint16_t>(white + 300)}};
+      const Fault f = w.tick(l, r, static_cast<uint8_t>(rng.range(0, 5)), cal, static_cast<int16_t>(rng.range(-300, 300)),
                              rng.range(0, 3) != 0, rng.range(0, 1) != 0, pings, faulted);
       h.add(static_cast<int32_t>(f));
       if (f != Fault::None) w.reset();
@@ -342,7 +345,8 @@ void auto_cal(VectorSink sink, Rng& rng) {
         l[i] = static_cast<uint16_t>((over_l ? black : (straight ? (3 * black + 5 * white) / 8 : white)) + rng.range(-2, 2));
         r[i] = static_cast<uint16_t>((over_r ? black : white) + rng.range(-2, 2));
       }
-      const AutoCal::Drive d = a.tick(l[2], r[2], l, r, 5, static_cast<int16_t>(bias + rng.range(-3, 3)), k < lose_at);
+      const AutoCal::Drive d = a.tick(l[2], r[2], l, r, 5, k < lose_at);
+      if (d.follow) a.steered(static_cast<int16_t>(bias + rng.range(-3, 3)));
       h.add(d.follow);
       h.add(d.pwm);
       h.add(d.command.left_pwm);

@@ -19,8 +19,9 @@
 //   3 CHECK  the levels are verified like `cal black`'s (noise, contrast,
 //            polarity) and applied.
 //   4 STRAIGHT  follow the line at avoid_pwm for kStraightMs (1.5 s); the
-//            controller output's running mean at the end is the trim that
-//            drives it straight (robot_model.h).
+//            controller output's mean over its last kTrimTicks ticks (after
+//            the start has settled) is the trim that drives it straight
+//            (robot_model.h).
 //
 // Each turn ends once both sensors have crossed the line twice and the
 // accumulators have their samples; a turn that sees no line in
@@ -29,8 +30,9 @@
 //   lm::AutoCal a;
 //   a.start(cfg, &settings.robot, &calibrator, &settings.cal);
 //   // every tick, with the filtered readings:
-//   lm::AutoCal::Drive d = a.tick(left, right, samples, n, u_pwm, line_seen);
-//   // d.follow: run the line controller at d.pwm; else drive d.command
+//   lm::AutoCal::Drive d = a.tick(left, right, samples, n, line_seen);
+//   // d.follow: run the line controller at d.pwm, then a.steered(u_pwm);
+//   // else drive d.command
 //   (verified levels and the turn timing are written at the start of
 //   STRAIGHT, which follows with them; the trim when it is Done)
 #pragma once
@@ -47,6 +49,7 @@ class AutoCal {
   enum class Step : uint8_t { Idle = 0, Slow, Fast, Straight, Done, NoLine, Refused, LostLine };
   static constexpr uint16_t kTurnTimeoutMs = 12000;
   static constexpr uint16_t kStraightMs = 1500;
+  static constexpr uint8_t kTrimTicks = 64;  // 64 x 255 fits the int16 sum
 
   // The limits its levels must pass: fewer samples than `cal white`/`cal
   // black` (a line crossing gives a few ticks of black), the same noise rule.
@@ -65,10 +68,10 @@ class AutoCal {
   void start(const Config& cfg, Robot* robot, Calibrator* samples, Calibration* levels);
   void stop() { step_ = Step::Idle; }
   // One tick: the median-filtered readings (edges, extremes), this tick's raw
-  // samples (the accumulators), and while following the controller output
-  // and whether the line is seen.
-  Drive tick(uint16_t left, uint16_t right, const uint16_t* raw_l, const uint16_t* raw_r, uint8_t n, int16_t u_pwm,
-             bool line_seen);
+  // samples (the accumulators), and while following whether the line is seen.
+  Drive tick(uint16_t left, uint16_t right, const uint16_t* raw_l, const uint16_t* raw_r, uint8_t n, bool line_seen);
+  // After a tick that said follow: the controller output it gave (|u| <= 255).
+  void steered(int16_t u_pwm);
 
   Step step() const { return step_; }
   bool running() const { return step_ >= Step::Slow && step_ <= Step::Straight; }
@@ -96,8 +99,8 @@ class AutoCal {
   Sensor s_[2] = {};
   Step step_ = Step::Idle;
   uint16_t ticks_ = 0;       // ticks in this step
-  uint16_t turn_ticks_ = 0;  // once measured: one turn at this step's duty
-  int16_t u_mean_x32_ = 0;   // STRAIGHT: running mean of the controller output, x32 (time constant 32 ticks)
+  uint16_t turn_ticks_ = 0;  // once measured: one turn at this step's duty; STRAIGHT: outputs summed
+  int16_t u_sum_ = 0;        // STRAIGHT: the controller outputs of its last kTrimTicks ticks
 };
 
 }  // namespace lm

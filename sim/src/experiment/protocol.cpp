@@ -255,7 +255,8 @@ const std::vector<Ablation>& ablations() {
        }},
       {"tuned-no-forgive", "encounter", words("a missing echo breaks the debounce (paper)")},
       {"tuned-paper-avoid", "encounter",
-       [](D a, D) { return "the printed manoeuvre: forward " + param_s(a, "forward_ms") + ", no turn back, no pass"; }},
+       [](D a, D) { return "the printed manoeuvre: reverse " + param_cm(a, "reverse_mm") + ", turn left " + param_value(a, "turn_deg") +
+                " deg, forward " + param_cm(a, "aside_mm") + ", no turn back, no pass"; }},
       {"tuned-paper-spiral", "encounter",
        [](D a, D t) {
          return "recovery spiral " + param_cm_range(a, "spiral0_mm", "spiral_mm") + " (paper) instead of " +

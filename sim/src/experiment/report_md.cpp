@@ -107,8 +107,8 @@ std::string printed_algorithm(const ParamDump& p) {
          param_value(p, "tick_ms") + " ms, " + samples + " ADC sample per tick into the 5-sample median, SEARCH after "
          "more than " + param_value(p, "lost") + " samples with both sensors white, a " + param_cm(p, "obstacle_mm") +
          " obstacle threshold with " + param_value(p, "detect") + " + " + param_value(p, "confirm") +
-         " samples, the printed avoidance (stop " + param_s(p, "stop_ms") + ", reverse " + param_s(p, "reverse_ms") +
-         ", turn left " + param_s(p, "turn_ms") + ", forward " + phase_cm(p, "forward_ms") + "), a " +
+         " samples, the printed avoidance (stop " + param_s(p, "stop_ms") + ", reverse " + param_cm(p, "reverse_mm") +
+         ", turn left " + param_value(p, "turn_deg") + " deg, forward " + param_cm(p, "aside_mm") + "), a " +
          param_cm_range(p, "spiral0_mm", "spiral_mm") + " recovery spiral for " +
          param_s(p, "recover_ms") + ", and " +
          (param_number(p, "search_ms") == 0 ? std::string("a search that spins forever")

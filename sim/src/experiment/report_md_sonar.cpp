@@ -135,9 +135,10 @@ void fsm_paragraphs(Doc& d, const ExperimentResults& r) {
     d << "**Default.** Detect to avoid takes " << mean(t->detect_to_avoid.s) << " s: " << mean(t->detect_to_brake.s)
       << " s of confirmation (" << param_value(shipped, "confirm") << " samples) and the printed "
       << param_s(shipped, "stop_ms") << " stop - the same as the paper's " << num(kFsm[0].mean_s)
-      << " s if that is what it timed. The tuned avoidance is a bypass (stop, reverse, turn left, forward "
-      << phase_cm(shipped, "forward_ms")
-      << ", turn back, pass, then a wide spiral back to the line), so avoid completion is "
+      << " s if that is what it timed. The tuned avoidance is a bypass (stop, reverse "
+      << param_cm(shipped, "reverse_mm") << ", turn left " << param_value(shipped, "turn_deg") << " deg, forward "
+      << param_cm(shipped, "aside_mm") << ", turn back " << param_value(shipped, "return_deg") << " deg, pass "
+      << param_cm(shipped, "pass_mm") << ", then a wide spiral back to the line), so avoid completion is "
       << mean(t->avoid_completion.s) << " s against the paper's " << num(kFsm[1].mean_s)
       << " s for its shorter manoeuvre, and reacquisition " << mean(t->reacquisition.s) << " s ("
       << pct(t->reacquisition.success_pct) << " past the box and back on the line). From the sonar truly being within "
@@ -149,19 +150,17 @@ void fsm_paragraphs(Doc& d, const ExperimentResults& r) {
   }
   if (const Fsm* pf = find(f, "tuned-paper-fsm")) {
     const ParamDump& m = firmware(r, "tuned-paper-fsm");
-    double phases_ms = 0;
-    for (const char* phase : {"stop_ms", "reverse_ms", "turn_ms", "forward_ms", "return_ms", "pass_ms"})
-      phases_ms += param_number(m, phase);
+    const double phases_s = manoeuvre_s(m);
     d << "**The printed manoeuvre (`tuned-paper-fsm`)** on a robot that can follow the line: braked before the box in "
       << pct(pf->detect_to_avoid.success_pct) << " of the encounters, stopping " << mean(pf->stop_gap_cm, 1)
       << " cm from it (" << param_cm(m, "obstacle_mm") << " threshold), touched it in "
       << pct(pf->encounters_with_contact_pct) << ", and got past it and back on the line in "
-      << pct(pf->reacquisition.success_pct) << ". Reverse " << param_s(m, "reverse_ms") << ", turn left 90 deg, forward "
-      << phase_cm(m, "forward_ms") << " puts the robot's centre about " << phase_cm(m, "forward_ms")
+      << pct(pf->reacquisition.success_pct) << ". Reverse " << param_cm(m, "reverse_mm") << ", turn left " << param_value(m, "turn_deg")
+      << " deg, forward " << param_cm(m, "aside_mm") << " puts the robot's centre about " << param_cm(m, "aside_mm")
       << " left of the line with the box still beside it; the " << param_cm_range(m, "spiral0_mm", "spiral_mm")
       << " spiral to the right then curls back toward the line next to or onto the box. "
       << "Its avoid completion (" << mean(pf->avoid_completion.s) << " s) matches the sum of the printed phases ("
-      << num(phases_ms / 1000) << " s) and the paper's " << num(kFsm[1].mean_s)
+      << fixed(phases_s, 1) << " s on the nominal robot) and the paper's " << num(kFsm[1].mean_s)
       << " s, but what follows does not succeed the way Table VII says (" << num(kFsm[2].success_pct) << " %).\n\n";
   }
   if (const Fsm* p = find(f, "paper"))

@@ -57,7 +57,7 @@ const std::vector<Difference>& differences() {
   static const std::vector<Difference> d = {
       {"samples",
        [](D p, D t) {
-         const double tick = ms(t, "tick_ms"), n = param_number(t, "samples");
+         const double tick = ms(p, "tick_ms"), n = param_number(t, "samples");  // at the paper's tick
          return "all " + words(n) + " samples of the median are taken within the tick: the paper's " +
                 words(param_number(p, "samples")) + " sample per tick makes the " + num(n) + "-sample median a " +
                 num(n * tick) + " ms window that lags the line by " + num((n - 1) / 2 * tick) +
@@ -117,15 +117,15 @@ const std::vector<Difference>& differences() {
                             "echo no longer restarts the count");
        },
        "tuned-no-forgive"},
-      {"forward_ms",
+      {"aside_mm",
        [](D p, D t) {
-         return "forward " + phase_cm(t, "forward_ms") + ", not " + phase_cm(p, "forward_ms") +
+         return "forward " + param_cm(t, "aside_mm") + ", not " + param_cm(p, "aside_mm") +
                 ": the 15 cm chassis must clear a 10 cm box";
        },
        "tuned-paper-avoid"},
-      {"return_ms", [](D, D) { return std::string("turn back parallel to the line (the paper turns only once)"); },
+      {"return_deg", [](D, D) { return std::string("turn back parallel to the line (the paper turns only once)"); },
        "tuned-paper-avoid"},
-      {"pass_ms", [](D, D) { return std::string("drive past the box before curling back"); }, "tuned-paper-avoid"},
+      {"pass_mm", [](D, D) { return std::string("drive past the box before curling back"); }, "tuned-paper-avoid"},
       {"spiral0_mm",
        [](D, D) { return std::string("a wide arc meets the line at ~45 degrees instead of circling next to the box"); },
        "tuned-paper-spiral"},
@@ -140,13 +140,15 @@ const std::vector<Difference>& differences() {
   return d;
 }
 
-// A configuration's parameter dump without the calibration (white_l, black_r,
-// th_r, ...), which is measured on each robot, not configured.
+// A configuration's parameter dump without what is measured on each robot,
+// not configured: the calibration (white_l .. black_r) and the robot's
+// turn timing and trim (spin_ms, spin_fast_ms, trim, robot_measured).
 ParamDump configured(const ParamDump& dump) {
   ParamDump p = dump;
   for (auto it = p.begin(); it != p.end();) {
     const std::string& k = it->first;
-    const bool calibration = k.rfind("white_", 0) == 0 || k.rfind("black_", 0) == 0 || k.rfind("th_", 0) == 0;
+    const bool calibration = k.rfind("white_", 0) == 0 || k.rfind("black_", 0) == 0 || k == "spin_ms" ||
+                             k == "spin_fast_ms" || k == "trim" || k == "robot_measured";
     it = calibration ? p.erase(it) : std::next(it);
   }
   return p;

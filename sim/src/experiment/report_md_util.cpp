@@ -80,8 +80,16 @@ double paper_speed_m_s(double pwm) {
   return NAN;
 }
 
-std::string phase_cm(const ParamDump& d, const char* ms_name) {
-  return fixed(param_number(d, ms_name) / 1000 * paper_speed_m_s(param_number(d, "avoid_pwm")) * 100, 0) + " cm";
+double manoeuvre_s(const ParamDump& d) {
+  // Turn rate at a duty: the line through the two measured spins.
+  const double p1 = param_number(d, "cal_pwm"), p2 = param_number(d, "cal_fast_pwm");
+  const double w1 = 360.0 / (param_number(d, "spin_ms") / 1000), w2 = 360.0 / (param_number(d, "spin_fast_ms") / 1000);
+  const auto deg_s = [&](double pwm) { return p2 == p1 ? w1 : w1 + (w2 - w1) * (pwm - p1) / (p2 - p1); };
+  const double turn_deg_s = deg_s(param_number(d, "turn_pwm"));
+  const double move_mm_s = deg_s(param_number(d, "avoid_pwm")) * M_PI / 180 * param_number(d, "track_mm") / 2;
+  const double mm = param_number(d, "reverse_mm") + param_number(d, "aside_mm") + param_number(d, "pass_mm");
+  const double deg = param_number(d, "turn_deg") + param_number(d, "return_deg");
+  return param_number(d, "stop_ms") / 1000 + (mm > 0 ? mm / move_mm_s : 0) + (deg > 0 ? deg / turn_deg_s : 0);
 }
 
 const ParamDump& firmware(const ExperimentResults& r, const std::string& config) {

@@ -19,7 +19,9 @@ Mode mode_of(lm::RunState state, bool on_curve) {
     case lm::RunState::Detect: return on_curve ? Mode::Curve : Mode::Straight;
     case lm::RunState::Avoid: return Mode::Avoid;
     case lm::RunState::Recover:
-    case lm::RunState::Search: return Mode::Search;
+    case lm::RunState::Search:
+    case lm::RunState::Cal: return Mode::Search;  // `cal auto` spins most of its time
+    case lm::RunState::Tune: return on_curve ? Mode::Curve : Mode::Straight;
     case lm::RunState::Idle: break;
   }
   return Mode::Idle;

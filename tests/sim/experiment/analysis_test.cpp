@@ -132,7 +132,8 @@ TEST(ExperimentAnalysis, AblationsQuoteTheRecordedDumps) {
   for (const char* c : {"tuned-paper-gains", "tuned", "tuned-binary", "tuned-paper-avoid", "tuned-paper-spiral",
                         "tuned-samples-1"})
     for (const auto& [k, v] : ParamDump{{"kp", "1"}, {"ki", "2"}, {"kd", "3"}, {"line_mode", "binary"},
-                                        {"forward_ms", "400"}, {"spiral0_mm", "50"}, {"spiral_mm", "300"}})
+                                        {"reverse_mm", "124"}, {"turn_deg", "90"}, {"aside_mm", "100"},
+                                        {"spiral0_mm", "50"}, {"spiral_mm", "300"}})
       firmware[c][k] = v;
   const ExperimentResults r = analyze_results(plan, {}, Protocol::quick_protocol(), firmware);
   ASSERT_EQ(r.ablation.size(), ablations().size());

@@ -112,11 +112,11 @@ TEST(ExperimentProtocol, AblationsHaveBaselinesAndFiles) {
 // The descriptions quote the two parameter dumps, never the host build of core/.
 TEST(ExperimentProtocol, AblationsQuoteTheFirmwaresSettings) {
   ParamDump tuned = {{"samples", "5"},        {"line_mode", "weighted"}, {"kp", "100.000"},   {"ki", "10.000"},
-                     {"kd", "10.000"},        {"obstacle_mm", "300"},    {"forward_ms", "900"}, {"spiral0_mm", "700"},
+                     {"kd", "10.000"},        {"obstacle_mm", "300"},    {"aside_mm", "220"}, {"spiral0_mm", "700"},
                      {"spiral_mm", "1200"}};
   ParamDump paper = tuned;
   for (const auto& [k, v] : ParamDump{{"samples", "1"}, {"line_mode", "binary"}, {"kp", "4.800"}, {"ki", "22.000"},
-                                      {"kd", "0.180"}, {"obstacle_mm", "200"}, {"forward_ms", "400"},
+                                      {"kd", "0.180"}, {"obstacle_mm", "200"}, {"aside_mm", "100"}, {"reverse_mm", "124"}, {"turn_deg", "90"},
                                       {"spiral0_mm", "50"}, {"spiral_mm", "300"}})
     paper[k] = v;
   const std::map<std::string, std::string> want = {
@@ -124,7 +124,7 @@ TEST(ExperimentProtocol, AblationsQuoteTheFirmwaresSettings) {
       {"tuned-binary", "binary sensors (paper) instead of weighted"},
       {"tuned-paper-gains", "Kp 4.8, Ki 22, Kd 0.18 (paper) instead of 100, 10, 10"},
       {"tuned-obstacle-200", "obstacle threshold 20 cm (paper) instead of 30 cm"},
-      {"tuned-paper-avoid", "the printed manoeuvre: forward 0.4 s, no turn back, no pass"},
+      {"tuned-paper-avoid", "the printed manoeuvre: reverse 12.4 cm, turn left 90 deg, forward 10 cm, no turn back, no pass"},
       {"tuned-paper-spiral", "recovery spiral 5 -> 30 cm (paper) instead of 70 -> 120 cm"},
       {"paper-steer-median", "paper + sign + 1 samples per tick"},  // the dump given as the ablation's own
       {"tuned-steer-away", "the printed sign (paper)"},

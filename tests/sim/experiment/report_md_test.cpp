@@ -163,9 +163,9 @@ TEST(ReportMdDifferences, OnlyConfiguredParametersThatDiffer) {
   r.ablation = ablations(11.9);
   dumps(r,
         {{"kp", "4.800"}, {"samples", "1"}, {"base", "150"}, {"zeta", "1"}, {"white_l", "300"}, {"black_r", "900"},
-         {"th_l", "600"}, {"only_paper", "1"}},
+         {"spin_ms", "2781"}, {"trim", "0"}, {"only_paper", "1"}},
         {{"kp", "100.000"}, {"samples", "5"}, {"base", "150"}, {"zeta", "2"}, {"white_l", "310"}, {"black_r", "880"},
-         {"th_l", "595"}});
+         {"spin_ms", "2650"}, {"trim", "40"}});
   r.meta.firmware["tuned"].erase("only_paper");
   const std::string c = section(report(r), "## Configurations compared");
   ASSERT_TRUE(has(c, "| parameter | paper | tuned | why | measured: the tuned default with this reverted, same robots |"));
@@ -180,7 +180,7 @@ TEST(ReportMdDifferences, OnlyConfiguredParametersThatDiffer) {
                                             "shorter than 150 ms | - |"));  // tuned-samples-1 did not run
   EXPECT_EQ(line(c, "| `zeta` |"), "| `zeta` | 1 | 2 | (no reason recorded: add it to report_md_tables.cpp) | - |");
   // Equal values, the per-robot calibration and a parameter only one side has are not differences.
-  for (const char* p : {"`base`", "`white_l`", "`black_r`", "`th_l`", "`only_paper`"}) EXPECT_FALSE(has(c, p)) << p;
+  for (const char* p : {"`base`", "`white_l`", "`black_r`", "`spin_ms`", "`trim`", "`only_paper`"}) EXPECT_FALSE(has(c, p)) << p;
 }
 
 TEST(ReportMdDifferences, NeedsBothParameterDumps) {

@@ -127,10 +127,17 @@ TEST(ReportMdNumbers, ShortestWordsAndPercent) {
   EXPECT_EQ(md::pct(12.34, 1), "12.3 %");
 }
 
-// The avoidance's forward phase as a distance: forward_ms at the paper's speed for avoid_pwm.
-TEST(ReportMdFirmware, PhaseDistanceAndMissingDumps) {
-  const ParamDump d = {{"forward_ms", "400"}, {"avoid_pwm", "100"}};  // 0.4 s at 0.25 m/s (Table V, PWM 100)
-  EXPECT_EQ(md::phase_cm(d, "forward_ms"), "10 cm");
+// The manoeuvre's duration on the robot the dump describes, as the firmware
+// times it: the paper's (124 mm, 90 deg at PWM 54, 100 mm) is its printed 2.9 s.
+TEST(ReportMdFirmware, ManoeuvreTimeAndMissingDumps) {
+  const ParamDump d = {{"stop_ms", "1000"},  {"reverse_mm", "124"}, {"turn_deg", "90"},   {"aside_mm", "100"},
+                       {"return_deg", "0"},  {"pass_mm", "0"},      {"avoid_pwm", "100"}, {"turn_pwm", "54"},
+                       {"cal_pwm", "70"},    {"cal_fast_pwm", "140"}, {"spin_ms", "2781"}, {"spin_fast_ms", "1195"},
+                       {"track_mm", "140"}};
+  EXPECT_NEAR(md::manoeuvre_s(d), 1.0 + 0.5 + 1.0 + 0.4, 0.02);
+  ParamDump turning = d;
+  turning["return_deg"] = "90";  // another second at PWM 54
+  EXPECT_NEAR(md::manoeuvre_s(turning), 3.9, 0.03);
   EXPECT_TRUE(std::isnan(md::paper_speed_m_s(110)));
   ExperimentResults r;
   r.meta.firmware["tuned"] = d;

@@ -45,10 +45,10 @@ TEST(ResultsFirmware, NotAnElfOrARefusedCommand) {
 }
 
 TEST(ResultsFirmware, SettingsInTheReportsUnits) {
-  const ParamDump d = {{"obstacle_mm", "300"}, {"forward_ms", "400"}, {"kp", "100.000"}, {"kd", "0.180"},
+  const ParamDump d = {{"obstacle_mm", "300"}, {"stop_ms", "400"}, {"kp", "100.000"}, {"kd", "0.180"},
                        {"line_mode", "weighted"}};
   EXPECT_EQ(param_cm(d, "obstacle_mm"), "30 cm");
-  EXPECT_EQ(param_s(d, "forward_ms"), "0.4 s");
+  EXPECT_EQ(param_s(d, "stop_ms"), "0.4 s");
   EXPECT_EQ(param_value(d, "kp"), "100");
   EXPECT_EQ(param_value(d, "kd"), "0.18");
   EXPECT_DOUBLE_EQ(param_number(d, "kd"), 0.18);

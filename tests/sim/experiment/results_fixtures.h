@@ -21,28 +21,31 @@ inline Summary summary(int n, double mean, double sd, double lo, double hi, doub
 
 // What linemaster.elf prints under `defaults paper` (calibration included).
 inline ParamDump paper_dump() {
-  return {{"avoid_pwm", "100"},  {"base_pwm", "150"},   {"black_l", "752"},    {"black_r", "767"},
-          {"cond_int", "0"},     {"confirm", "2"},      {"controller", "pid"}, {"detect", "3"},
-          {"forgive", "0"},      {"forward_ms", "400"}, {"i_limit", "50.000"}, {"kd", "0.180"},
-          {"ki", "22.000"},      {"kp", "4.800"},       {"line_mode", "binary"}, {"lost", "10"},
-          {"obstacle_mm", "200"}, {"onoff_pwm", "60"},  {"pass_ms", "0"},      {"ping_ms", "50"},
-          {"recover_dir", "right"}, {"recover_ms", "5000"}, {"recover_pwm", "100"}, {"return_ms", "0"},
-          {"reverse_ms", "500"}, {"samples", "1"},      {"search_dir", "last"}, {"search_ms", "0"},
-          {"search_pwm", "100"}, {"spiral0_mm", "50"},  {"spiral_mm", "300"},  {"steer", "0"},
-          {"stop_ms", "1000"},   {"temp_c", "20.0"},    {"th_l", "417"},       {"th_r", "427"},
-          {"tick_ms", "50"},     {"track_mm", "140"},   {"turn_ms", "1000"},   {"turn_pwm", "54"},
-          {"turn_slow", "0"},    {"white_l", "83"},     {"white_r", "87"}};
+  return {{"aside_mm", "100"}, {"avoid_pwm", "100"}, {"base_pwm", "150"}, {"black_l", "752"},
+          {"black_r", "767"}, {"cal_fast_pwm", "140"}, {"cal_pwm", "70"}, {"cond_int", "0"},
+          {"confirm", "2"}, {"controller", "pid"}, {"detect", "3"}, {"forgive", "0"},
+          {"gain_ref", "0"}, {"i_limit", "50.000"}, {"kd", "0.180"}, {"ki", "22.000"},
+          {"kp", "4.800"}, {"line_mode", "binary"}, {"lost", "10"}, {"obstacle_mm", "200"},
+          {"onoff_pwm", "60"}, {"pass_mm", "0"}, {"ping_ms", "50"}, {"recover_dir", "right"},
+          {"recover_ms", "5000"}, {"recover_pwm", "100"}, {"return_deg", "0"}, {"reverse_mm", "124"},
+          {"robot_measured", "0"}, {"samples", "1"}, {"search_dir", "last"}, {"search_ms", "0"},
+          {"search_pwm", "100"}, {"spin_fast_ms", "1195"}, {"spin_ms", "2781"}, {"spiral0_mm", "50"},
+          {"spiral_mm", "300"}, {"steer", "0"}, {"stop_ms", "1000"}, {"temp_c", "20.0"},
+          {"tick_ms", "50"}, {"track_mm", "140"}, {"tries", "0"}, {"trim", "0"},
+          {"turn_deg", "90"}, {"turn_pwm", "54"}, {"turn_slow", "0"}, {"watch", "0"},
+          {"white_l", "83"}, {"white_r", "87"}, {"window", "0"}};
 }
 
 // ... and as shipped (no command).
 inline ParamDump tuned_dump() {
   ParamDump d = paper_dump();
-  for (const auto& [k, v] : ParamDump{{"cond_int", "1"},      {"forgive", "1"},       {"forward_ms", "900"},
-                                      {"kd", "10.000"},       {"ki", "10.000"},       {"kp", "100.000"},
-                                      {"line_mode", "weighted"}, {"obstacle_mm", "250"}, {"pass_ms", "1800"},
-                                      {"return_ms", "1000"},  {"samples", "5"},       {"search_ms", "20000"},
-                                      {"spiral0_mm", "700"},  {"spiral_mm", "1200"},  {"steer", "1"},
-                                      {"turn_slow", "60"}})
+  for (const auto& [k, v] : ParamDump{{"aside_mm", "220"}, {"cond_int", "1"}, {"confirm", "1"}, {"detect", "1"},
+                                      {"gain_ref", "150"}, {"kd", "10.000"}, {"ki", "10.000"}, {"kp", "100.000"},
+                                      {"line_mode", "weighted"}, {"lost", "25"}, {"obstacle_mm", "250"}, {"pass_mm", "450"},
+                                      {"ping_ms", "30"}, {"return_deg", "90"}, {"reverse_mm", "80"}, {"samples", "5"},
+                                      {"search_ms", "20000"}, {"spiral0_mm", "700"}, {"spiral_mm", "1200"}, {"steer", "1"},
+                                      {"stop_ms", "300"}, {"tick_ms", "20"}, {"tries", "2"}, {"turn_slow", "60"},
+                                      {"watch", "1"}, {"window", "3"}})
     d[k] = v;
   return d;
 }

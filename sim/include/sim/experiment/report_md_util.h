@@ -53,8 +53,11 @@ std::string p_value(double p);    // "< 1e-10", "0.003"
 const ParamDump& firmware(const ExperimentResults& r, const std::string& config);
 // The paper's Table V speed at a base PWM (NaN when it has no such row).
 double paper_speed_m_s(double pwm);
-// How far a phase of `ms_name` at the dump's avoidance PWM carries the robot at that speed: "10 cm".
-std::string phase_cm(const ParamDump& d, const char* ms_name);
+// How long the dump's avoidance manoeuvre takes on the robot it describes
+// (stop_ms, the mm phases at avoid_pwm, the degree phases at turn_pwm, from
+// its turn timing spin_ms/spin_fast_ms and track_mm as the firmware computes
+// them, core/robot_model.h), in seconds.
+double manoeuvre_s(const ParamDump& d);
 
 std::string frac(const CourseGroup& g);  // "49/50": completed of the trials
 std::string frac(int k, int n);
