@@ -12,7 +12,7 @@ void AutoCal::start(const Config& cfg, Robot* robot, Calibrator* samples, Calibr
   levels_ = levels;
   cal_->reset();
   s_[0] = s_[1] = Sensor{0xFFFF, 0, 0, 0, 0, 0, 0};
-  begin_turn(Step::Slow);
+  begin_turn(Step::Fast);
 }
 
 void AutoCal::begin_turn(Step s) {
@@ -29,11 +29,19 @@ bool AutoCal::track(Sensor& s, uint16_t v, const uint16_t* raw, uint8_t n, uint8
   const uint16_t span = static_cast<uint16_t>(s.hi - s.lo);
   const uint16_t mid = static_cast<uint16_t>(s.lo + span / 2), band = static_cast<uint16_t>(span / 8);
   // Sampled once the span is known (a whole crossing seen): the first one's
-  // rising edge would pass for the top of the line.
-  for (uint8_t i = 0; s.armed && i < n; ++i) {
-    if (raw[i] <= s.lo + band) cal_->add(index, Surface::White, raw[i]);
-    else if (raw[i] + band >= s.hi) cal_->add(index, Surface::Black, raw[i]);
+  // rising edge would pass for the top of the line. A tick's samples count
+  // only if all are near one extreme: a tick spent on the line's edge (the
+  // spot partly on the tape) is neither floor nor line.
+  uint16_t tick_lo = 0xFFFF, tick_hi = 0;
+  for (uint8_t i = 0; i < n; ++i) {
+    if (raw[i] < tick_lo) tick_lo = raw[i];
+    if (raw[i] > tick_hi) tick_hi = raw[i];
   }
+  const uint16_t near = static_cast<uint16_t>(span / 16);  // 40 LSB on a 650 LSB span
+  const bool white = n > 0 && tick_hi <= s.lo + near, black = n > 0 && tick_lo + near >= s.hi;
+  // Only the slow turn samples: at the fast one's speed a tick is never all on the line.
+  for (uint8_t i = 0; s.armed && step_ == Step::Slow && (white || black) && i < n; ++i)
+    cal_->add(index, white ? Surface::White : Surface::Black, raw[i]);
   if (s.above && v + band < mid) {
     s.above = 0;
     s.armed = 1;
@@ -51,7 +59,8 @@ bool AutoCal::track(Sensor& s, uint16_t v, const uint16_t* raw, uint8_t n, uint8
 bool AutoCal::measured() const {
   const uint8_t need = limits().samples;
   for (uint8_t i = 0; i < 2; ++i)
-    if (s_[i].edges < 2 || cal_->white(i).count() < need || cal_->black(i).count() < need) return false;
+    if (s_[i].edges < 2 || (step_ == Step::Slow && (cal_->white(i).count() < need || cal_->black(i).count() < need)))
+      return false;
   return true;
 }
 
@@ -77,7 +86,11 @@ AutoCal::Drive AutoCal::tick(uint16_t left, uint16_t right, const uint16_t* raw_
   if (!running()) return d;
   if (ticks_ < 0xFFFF) ++ticks_;
   if (step_ == Step::Straight) {
-    if (!line_seen) {
+    // The spin has just stopped with a sensor on the line's edge: the line may
+    // slip out from under both sensors for a moment while the controller
+    // brings the robot round.
+    straight_unseen_ = line_seen ? 0 : static_cast<uint16_t>(straight_unseen_ + 1);
+    if (straight_unseen_ > ms_to_ticks(kStraightLostMs, cfg_->tick_ms)) {
       step_ = Step::LostLine;
       return d;
     }
@@ -106,8 +119,8 @@ AutoCal::Drive AutoCal::tick(uint16_t left, uint16_t right, const uint16_t* raw_
   // A crossing within a quarter turn of the start heading ends the turn.
   const uint16_t phase = turn_ticks_ ? static_cast<uint16_t>(ticks_ % turn_ticks_) : 0;
   if (crossed && turn_ticks_ && (phase < turn_ticks_ / 4 || phase > turn_ticks_ - turn_ticks_ / 4)) {
-    if (slow) {
-      begin_turn(Step::Fast);
+    if (!slow) {
+      begin_turn(Step::Slow);  // the slow turn ends the spinning: it overshoots least
     } else {
       check_ = cal_->verify(limits(), levels_);
       if (check_.status != CalStatus::Ok) {
@@ -118,6 +131,7 @@ AutoCal::Drive AutoCal::tick(uint16_t left, uint16_t right, const uint16_t* raw_
       ticks_ = 0;
       turn_ticks_ = 0;
       u_sum_ = 0;
+      straight_unseen_ = 0;
       d.follow = true;
       d.pwm = cfg_->avoid_pwm;
       return d;

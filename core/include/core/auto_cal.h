@@ -2,10 +2,12 @@
 // Zumo examples do, and times its own turning while it does (robot_model.h).
 // Put it on a straight stretch of line, centred:
 //
-//   1 SLOW   spin left at cal_pwm. Each sensor sweeps floor and line; the
-//            extremes seen set each sensor's span, and from then on samples
-//            within span/8 of the low extreme go to the white accumulator,
-//            within span/8 of the high one to the black (core/calibration.h).
+//   1 FAST   spin right at cal_fast_pwm. Each sensor sweeps floor and line; the
+//            extremes seen set each sensor's span, and from then on a tick
+//            whose samples all lie within span/16 of the low extreme goes to
+//            the white accumulator, of the high one to the black
+//            (core/calibration.h); a tick on the line's edge to neither.
+//            (The slow turn samples; this one arms the sensors and times.)
 //            A reading rising through mid-span (after the crossing that set
 //            the span) is a line crossing; on a straight line each sensor
 //            crosses it twice per turn, so the time between two of its
@@ -14,18 +16,20 @@
 //            spin ends at the next crossing in front of the robot (within a
 //            quarter turn of the start heading): a sensor on the line's edge,
 //            the robot about aligned with the line.
-//   2 FAST   the same spinning right at cal_fast_pwm: a second duty for the
-//            turn-rate line.
+//   2 SLOW   the same spinning left at cal_pwm: a second duty for the
+//            turn-rate line. Slow, it ends nearest the line (the motors'
+//            lag turns it on a little after the crossing).
 //   3 CHECK  the levels are verified like `cal black`'s (noise, contrast,
 //            polarity) and applied.
-//   4 STRAIGHT  follow the line at avoid_pwm for kStraightMs (1.5 s); the
+//   4 STRAIGHT  follow the line at avoid_pwm for kStraightMs (2.5 s); the
 //            controller output's mean over its last kTrimTicks ticks (after
 //            the start has settled) is the trim that drives it straight
 //            (robot_model.h).
 //
 // Each turn ends once both sensors have crossed the line twice and the
 // accumulators have their samples; a turn that sees no line in
-// kTurnTimeoutMs fails, as does a straight that loses the line.
+// kTurnTimeoutMs fails, as does a straight that loses the line for more than
+// kStraightLostMs. Put it down with a metre of straight line ahead.
 //
 //   lm::AutoCal a;
 //   a.start(cfg, &settings.robot, &calibrator, &settings.cal);
@@ -48,12 +52,15 @@ class AutoCal {
  public:
   enum class Step : uint8_t { Idle = 0, Slow, Fast, Straight, Done, NoLine, Refused, LostLine };
   static constexpr uint16_t kTurnTimeoutMs = 12000;
-  static constexpr uint16_t kStraightMs = 1500;
+  static constexpr uint16_t kStraightMs = 2500;
+  static constexpr uint16_t kStraightLostMs = 400;
   static constexpr uint8_t kTrimTicks = 64;  // 64 x 255 fits the int16 sum
 
   // The limits its levels must pass: fewer samples than `cal white`/`cal
-  // black` (a line crossing gives a few ticks of black), the same noise rule.
-  static CalLimits limits() { return CalLimits{16, 8, 100}; }
+  // black` (a line crossing gives a few ticks of black), and twice the noise
+  // of a still sensor: a moving spot's samples include some of the line's
+  // edge, where the spot is not quite all on the tape (docs/calibration.md).
+  static CalLimits limits() { return CalLimits{16, 16, 100}; }
 
   struct Drive {
     bool follow;           // run the line controller at pwm (STRAIGHT)
@@ -96,7 +103,10 @@ class AutoCal {
   Calibrator* cal_ = nullptr;
   Calibration* levels_ = nullptr;
   CalCheck check_{};
-  Sensor s_[2] = {};
+  union {
+    Sensor s_[2] = {};          // the turns
+    uint16_t straight_unseen_;  // STRAIGHT: ticks in a row without the line
+  };
   Step step_ = Step::Idle;
   uint16_t ticks_ = 0;       // ticks in this step
   uint16_t turn_ticks_ = 0;  // once measured: one turn at this step's duty; STRAIGHT: outputs summed

@@ -46,11 +46,15 @@ class Run {
   void arm_timers();
   void on_row(const TimedRow& r);
   void calibrate_sensors();
+  void calibrate_on_mat();
+  Pose placed(const world::Track& t, double s_cm);
   bool on_curve(double s_cm) const;
   double ir_level_mv(const world::Tcrt5000& s, double black_fraction, std::mt19937& rng) const;
 
   const TwinOptions& opt_;
   world::Track track_;
+  world::Track mat_;
+  const world::Track* floor_;  // what the robot stands on: the mat, then the track
   world::WorldParams wp_;
   std::mt19937 rng_world_, rng_motor_, rng_ir_, rng_sonar_;
   world::Robot robot_;
@@ -76,6 +80,9 @@ Run::Run(const TwinOptions& opt)
     : opt_(opt),
       track_(opt.track_json.empty() ? world::Track::load(opt.track)
                                     : world::Track::from_json_text(opt.track_json, "track_json")),
+      mat_(world::Track::from_spec(world::TrackSpec{"mat", track_.line_width_cm(), {}, {world::SegmentSpec::straight(kMatCm)}, {}},
+                                   "calibration mat")),
+      floor_(&track_),
       rng_world_(opt.seed),
       rng_motor_(opt.seed * 4 + 1),
       rng_ir_(opt.seed * 4 + 2),
@@ -88,20 +95,12 @@ Run::Run(const TwinOptions& opt)
   ir_r_ = world::Tcrt5000(wp_.ir_sensor(1));
   sonar_ = world::SonarModel(wp_.sonar);
 
-  double lateral = opt.start_lateral_cm, heading_deg = opt.start_heading_deg;
-  if (opt.randomize) {  // a hand-placed robot: within 1.5 cm and 5 degrees of the line
-    lateral += std::uniform_real_distribution<double>(-1.5, 1.5)(rng_world_);
-    heading_deg += std::uniform_real_distribution<double>(-5, 5)(rng_world_);
-  }
-  const Pose s = track_.start();
-  Pose start{s.x_cm - std::sin(s.heading_rad) * lateral, s.y_cm + std::cos(s.heading_rad) * lateral,
-             s.heading_rad + heading_deg * world::kPi / 180.0};
-  robot_.reset(start);
+  robot_.reset(placed(track_, 0));
   robot_.set_obstacles(&track_.obstacles());
 
   board_ = std::make_unique<Board>(opt.elf, [this] {
     Hcsr04::Response r;
-    const std::optional<double> d = sonar_.measure_cm(robot_.sonar_pose(), track_.obstacles(), rng_sonar_);
+    const std::optional<double> d = sonar_.measure_cm(robot_.sonar_pose(), floor_->obstacles(), rng_sonar_);
     if (d.has_value()) {
       r.kind = Hcsr04::Response::Kind::Distance;
       r.value = d.value();
@@ -117,6 +116,19 @@ Run::Run(const TwinOptions& opt)
     res_.obstacles.push_back(rep);
   }
   arm_timers();
+}
+
+// Put down by hand at s on t: the start pose displaced by the options and,
+// randomised, within 1.5 cm and 5 degrees of the line.
+Pose Run::placed(const world::Track& t, double s_cm) {
+  double lateral = opt_.start_lateral_cm, heading_deg = opt_.start_heading_deg;
+  if (opt_.randomize) {
+    lateral += std::uniform_real_distribution<double>(-1.5, 1.5)(rng_world_);
+    heading_deg += std::uniform_real_distribution<double>(-5, 5)(rng_world_);
+  }
+  const Pose s = s_cm > 0 ? t.point_at(s_cm) : t.start();
+  return Pose{s.x_cm - std::sin(s.heading_rad) * lateral, s.y_cm + std::cos(s.heading_rad) * lateral,
+              s.heading_rad + heading_deg * world::kPi / 180.0};
 }
 
 void Run::arm_timers() {
@@ -152,8 +164,8 @@ void Run::physics() {
     l = static_cast<uint16_t>(std::lround(ir_level_mv(ir_l_, calibrate_fraction_, rng_ir_)));
     r = static_cast<uint16_t>(std::lround(ir_level_mv(ir_r_, calibrate_fraction_, rng_ir_)));
   } else {
-    l = ir_l_.read_mv(track_, robot_.ir_sensor_position(0), rng_ir_);
-    r = ir_r_.read_mv(track_, robot_.ir_sensor_position(1), rng_ir_);
+    l = ir_l_.read_mv(*floor_, robot_.ir_sensor_position(0), rng_ir_);
+    r = ir_r_.read_mv(*floor_, robot_.ir_sensor_position(1), rng_ir_);
   }
   board_->ir.set_mv(l, r);
 }
@@ -238,6 +250,26 @@ void Run::calibrate_sensors() {
   const std::string b = board_->command("cal black", 10000);
   calibrate_fraction_ = -1;
   if (b.rfind("OK", 0) != 0) throw SimError("calibration on black failed: " + b);
+  res_.procedure_replies = {w, b};
+}
+
+// The README's procedure: put the robot down on a straight line, centred,
+// `cal auto`; it spins both ways and drives along the line, then answers.
+// Then it is picked up and put at the start of the track.
+void Run::calibrate_on_mat() {
+  floor_ = &mat_;
+  robot_.set_obstacles(&mat_.obstacles());
+  robot_.reset(placed(mat_, kMatStartCm));
+  board_->run_ms(200);
+  // Two turns at up to 12 s each, then the 1.5 s straight.
+  const std::string reply = board_->command("cal auto", 30000);
+  res_.procedure_replies.push_back(reply);
+  if (reply.rfind("OK", 0) != 0) throw SimError("cal auto on the calibration mat failed: " + reply);
+  board_->run_ms(300);  // it has stopped: let it settle before it is lifted
+  floor_ = &track_;
+  robot_.set_obstacles(&track_.obstacles());
+  robot_.reset(placed(track_, 0));
+  board_->run_ms(200);
 }
 
 TwinResult Run::go() {
@@ -255,7 +287,8 @@ TwinResult Run::go() {
     const std::string reply = board_->command(c);
     if (reply.rfind("OK", 0) != 0) throw SimError(cfg.name + ": the firmware refused '" + c + "': " + reply);
   }
-  if (opt_.calibrate) calibrate_sensors();
+  if (opt_.procedure == Procedure::Auto) calibrate_on_mat();
+  else if (opt_.procedure == Procedure::Manual) calibrate_sensors();
   const std::string pwm_reply = board_->command("get base_pwm");
   const int pwm = std::atoi(pwm_reply.substr(pwm_reply.find('=') + 1).c_str());
   board_->start_streaming();

@@ -3,9 +3,10 @@
 // share one clock) the L298N outputs move the robot, and the IR sensors' new
 // millivolts go to the ADC; each ping asks the sonar model. The firmware is
 // configured over serial exactly as a user would (preset, `set`s, then the
-// paper's calibration: robot on white, `cal white`, on black, `cal black`),
-// streams telemetry, and runs until it finishes the track, gives up, or the
-// time runs out. A 240 Hz "camera" (as in the paper) samples the lateral
+// README's procedure: the robot on a straight calibration mat, `cal auto`,
+// wait for its answer, then at the start of the track; or the paper's: robot
+// on white, `cal white`, on black, `cal black`), streams telemetry, `go`, and
+// runs until it finishes the track, gives up, or the time runs out. A 240 Hz "camera" (as in the paper) samples the lateral
 // error of the chassis centre against the part of the line being followed.
 //
 //   lmsim::twin::TwinOptions o;
@@ -30,6 +31,15 @@ struct WorldParams;
 
 namespace lmsim::twin {
 
+// How the robot is prepared before `go`.
+enum class Procedure {
+  Auto,    // README: on a straight line (the mat, kMatCm long), `cal auto`; then at the start
+  Manual,  // the paper's: over white `cal white`, over black `cal black`
+  None,    // the firmware's defaults (or what --set gave it)
+};
+constexpr double kMatCm = 300;        // the calibration mat: a straight line this long...
+constexpr double kMatStartCm = 100;   // ...with the robot put down on it this far along
+
 struct TwinOptions {
   std::string elf;
   std::string track = "paper";   // built-in name or JSON file
@@ -44,7 +54,7 @@ struct TwinOptions {
   double start_heading_deg = 0;  // and turned (+ = left)
   double ambient_mv = 0;         // IR ambient offset (sunlight)
   double max_time_s = 0;         // 0: 3 x the track at the nominal speed, + 30 s
-  bool calibrate = true;
+  Procedure procedure = Procedure::Auto;
   double camera_hz = 240;
   bool keep_trace = true;        // samples and serial lines for pictures/CSV
   // Called after the per-trial draw, before the robot is built: change any
@@ -91,6 +101,7 @@ struct TwinResult {
   std::vector<Sample> samples;         // camera frames (keep_trace)
   std::vector<SerialLine> serial;      // everything the firmware printed (keep_trace)
   uint64_t telemetry_rows = 0;
+  std::vector<std::string> procedure_replies;  // the firmware's answers to the procedure's commands
 };
 
 // Throws SimError for bad tracks, configurations or firmware that will not boot.
