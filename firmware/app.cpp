@@ -183,7 +183,14 @@ MotorCommand App::tick(uint32_t now_ms, const uint16_t* left, const uint16_t* ri
     if (stream_ == Stream::Plot) telemetry_plot_row(t, out);
     else telemetry_row(t, now_ms, n ? left[n - 1] : 0, n ? right[n - 1] : 0, out, echoes, n_echoes, pilot_.speed_cm_s());
     // Never waited for: a row that does not fit the TX buffer now is dropped.
-    if (t.overflowed() || !board::serial_write(t.c_str(), t.size())) ++drops_;
+    // A row longer than the buffer (two pings in one tick) goes out when the
+    // buffer is empty, waiting only for its last bytes (< 1.2 ms at 115200).
+    bool sent = false;
+    if (!t.overflowed()) {
+      if (t.size() <= board::kSerialWriteMax) sent = board::serial_write(t.c_str(), t.size());
+      else if (board::serial_room() >= board::kSerialWriteMax) sent = board::serial_write_wait(t.c_str(), t.size());
+    }
+    if (!sent) ++drops_;
   }
   return command;
 }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "sim/replay.h"
 
 #include <cmath>
@@ -123,29 +124,38 @@ TraceReplay replay_trace(const TelemetryLog& log, const std::string& name, const
   std::vector<uint32_t> tick_of(log.rows.size());
   for (size_t k = 0; k < log.rows.size(); ++k) tick_of[k] = (log.rows[k].t_ms - log.rows[0].t_ms) / period + 2;
   bool armed = false;
-  uint64_t ping_tick = UINT64_MAX;  // for counting pings within one tick interval
-  int ping_index = 0;
-  size_t echo_row = 0;
+  // Every echo the log reports, in order, with the tick of the row reporting it.
+  // Pings are sequential, so each ping takes the next echo reported after it
+  // started (with ping_ms > tick_ms, some rows report none: "-").
+  struct Reported {
+    uint32_t tick;
+    EchoField echo;
+  };
+  std::vector<Reported> reported;
+  for (size_t k = 0; k < log.rows.size(); ++k)
+    for (const EchoField& e : log.rows[k].echoes) reported.push_back({tick_of[k], e});
+  size_t next_echo = 0;
+  const bool distances = std::any_of(reported.begin(), reported.end(),
+                                     [](const Reported& e) { return e.echo.kind == EchoField::Kind::Width; });
+  // A ping's echo is reported within ping_ms of the tick it started in; an echo
+  // reported later belongs to a later ping (this one's row was not recorded).
+  const uint32_t ping_ms = log.params.count("ping_ms") ? static_cast<uint32_t>(std::stoul(log.params.at("ping_ms"))) : period;
+  const uint32_t reach_ticks = 1 + (ping_ms + period - 1) / period;
+  if (distances && ping_ms != period)
+    tr.warnings.push_back("ping_ms=" + std::to_string(ping_ms) + " is not tick_ms=" + std::to_string(period) +
+                          ": the log does not say when within a tick each ping started, so decisions that "
+                          "depend on the distance may differ by a tick");
 
   Board* board = nullptr;
   auto response = [&]() {
-    Hcsr04::Response r;  // before the replay starts: no echo
+    Hcsr04::Response r;  // before the replay starts, or after its last echo: no echo
     if (!armed || !board) return r;
     const double t_ms = board->mcu.time_s() * 1000.0;
     const uint64_t j = static_cast<uint64_t>(std::floor((t_ms - f0_ms) / period));  // ping started in tick j
-    if (j != ping_tick) {
-      ping_tick = j;
-      ping_index = 0;
-    }
-    // Its echo is reported by the row sampled at tick j + 1.
-    while (echo_row + 1 < log.rows.size() && tick_of[echo_row] < j + 1) ++echo_row;
-    if (tick_of[echo_row] != j + 1) return r;
-    const auto& echoes = log.rows[echo_row].echoes;
-    if (ping_index >= static_cast<int>(echoes.size())) {
-      r.kind = Hcsr04::Response::Kind::NeverAnswers;
-      return r;
-    }
-    const EchoField& e = echoes[ping_index++];
+    // Its echo is reported by a row sampled at tick j + 1 or later.
+    while (next_echo < reported.size() && reported[next_echo].tick < j + 1) ++next_echo;
+    if (next_echo == reported.size() || reported[next_echo].tick > j + reach_ticks) return r;
+    const EchoField& e = reported[next_echo++].echo;
     switch (e.kind) {
       case EchoField::Kind::Width:
         r.kind = Hcsr04::Response::Kind::WidthUs;

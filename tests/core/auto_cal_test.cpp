@@ -45,8 +45,8 @@ struct CalRun {
   // start(), then both turns: the step they end in (Straight when all went well).
   Step turns() {
     start();
-    run_while(Step::Slow);
     run_while(Step::Fast);
+    run_while(Step::Slow);
     return cal.step();
   }
   // Ticks until the step is no longer s (or max); -1 if it stays.
@@ -59,19 +59,20 @@ struct CalRun {
   }
 };
 
-// The slow turn spins left at cal_pwm, the fast one right at cal_fast_pwm.
-TEST(AutoCal, TurnsLeftSlowThenRightFast) {
+// The fast turn spins right at cal_fast_pwm, then the slow one left at
+// cal_pwm (it ends the spinning: nearest the line).
+TEST(AutoCal, TurnsRightFastThenLeftSlow) {
   CalRun run(3000, 1500);
   run.start();
-  EXPECT_EQ(run.cal.step(), Step::Slow);
+  EXPECT_EQ(run.cal.step(), Step::Fast);
   EXPECT_TRUE(run.cal.running());
   lm::AutoCal::Drive d = run.tick();
   EXPECT_FALSE(d.follow);
-  EXPECT_EQ(d.command, (lm::MotorCommand{-70, 70, false}));
-  ASSERT_GT(run.run_while(Step::Slow), 0);
-  ASSERT_EQ(run.cal.step(), Step::Fast);
-  d = run.tick();
   EXPECT_EQ(d.command, (lm::MotorCommand{140, -140, false}));
+  ASSERT_GT(run.run_while(Step::Fast), 0);
+  ASSERT_EQ(run.cal.step(), Step::Slow);
+  d = run.tick();
+  EXPECT_EQ(d.command, (lm::MotorCommand{-70, 70, false}));
 }
 
 // The turn times it measures, for robots slower and faster than the nominal
@@ -83,17 +84,19 @@ TEST(AutoCal, MeasuresTheTurnTimes) {
     CalRun run(c.slow_ms, c.fast_ms);
     run.cfg.tick_ms = c.tick_ms;
     run.start();
-    const int slow = run.run_while(Step::Slow);
-    ASSERT_GT(slow, 0) << c.slow_ms;
-    EXPECT_NEAR(run.robot.spin_slow_ms, c.slow_ms, 2.0 * c.tick_ms) << c.slow_ms << " at " << c.tick_ms << " ms";
+    const int fast = run.run_while(Step::Fast);
+    ASSERT_GT(fast, 0) << c.fast_ms;
+    EXPECT_NEAR(run.robot.spin_fast_ms, c.fast_ms, 2.0 * c.tick_ms) << c.fast_ms << " at " << c.tick_ms << " ms";
     // It spun at least one turn (both sensors twice over the line) and ended
     // with the robot about aligned with the line, a quarter turn at most.
-    EXPECT_GE(slow * c.tick_ms, c.slow_ms);
-    EXPECT_LE(std::fabs(run.sim.heading_to_line_deg()), 90.0) << c.slow_ms;
-    ASSERT_EQ(run.cal.step(), Step::Fast);
-    ASSERT_GT(run.run_while(Step::Fast), 0);
-    EXPECT_NEAR(run.robot.spin_fast_ms, c.fast_ms, 2.0 * c.tick_ms) << c.fast_ms << " at " << c.tick_ms << " ms";
+    EXPECT_GE(fast * c.tick_ms, c.fast_ms);
     EXPECT_LE(std::fabs(run.sim.heading_to_line_deg()), 90.0) << c.fast_ms;
+    ASSERT_EQ(run.cal.step(), Step::Slow);
+    const int slow = run.run_while(Step::Slow);
+    ASSERT_GT(slow, 0) << c.slow_ms;
+    EXPECT_GE(slow * c.tick_ms, c.slow_ms / 2) << "armed already: half a turn, each sensor over the line twice";
+    EXPECT_NEAR(run.robot.spin_slow_ms, c.slow_ms, 2.0 * c.tick_ms) << c.slow_ms << " at " << c.tick_ms << " ms";
+    EXPECT_LE(std::fabs(run.sim.heading_to_line_deg()), 90.0) << c.slow_ms;
     EXPECT_EQ(run.cal.step(), Step::Straight) << lm::cal_status_name(run.cal.check().status);
   }
 }
@@ -109,20 +112,21 @@ TEST(AutoCal, MeasuredTimingPredictsTurns) {
   }
 }
 
-// The levels: each sensor's white and black means from the samples near its
-// extremes, verified and written when the fast turn ends.
+// The levels: each sensor's white and black means from the slow turn's ticks
+// near its extremes, verified and written when the slow turn ends.
 TEST(AutoCal, WritesVerifiedLevels) {
   CalRun run(3000, 1500);
   run.start();
-  run.run_while(Step::Slow);
-  EXPECT_EQ(run.levels.left.white, lm::default_calibration().left.white);  // not yet
   run.run_while(Step::Fast);
+  EXPECT_EQ(run.samples.white(0).count(), 0) << "the fast turn does not sample";
+  EXPECT_EQ(run.levels.left.white, lm::default_calibration().left.white);  // not yet
+  run.run_while(Step::Slow);
   ASSERT_EQ(run.cal.step(), Step::Straight);
   EXPECT_EQ(run.cal.check().status, lm::CalStatus::Ok);
   for (const lm::SensorCal& s : {run.levels.left, run.levels.right}) {
     EXPECT_NEAR(s.white, SpinSim::kWhite, 1);
-    EXPECT_LE(s.black, SpinSim::kBlack + 2);  // samples within span/8 of the top
-    EXPECT_GE(s.black, SpinSim::kBlack - (SpinSim::kBlack - SpinSim::kWhite) / 8);
+    EXPECT_LE(s.black, SpinSim::kBlack + 2);  // samples within span/16 of the top
+    EXPECT_GE(s.black, SpinSim::kBlack - (SpinSim::kBlack - SpinSim::kWhite) / 16);
   }
   for (uint8_t i = 0; i < 2; ++i) {
     EXPECT_GE(run.samples.white(i).count(), lm::AutoCal::limits().samples);
@@ -138,8 +142,8 @@ TEST(AutoCal, WritesVerifiedLevels) {
 // (right minus left, of the speed: 2 u / avoid_pwm) and the robot is measured.
 TEST(AutoCal, StraightGivesTheTrimFromTheMeanOutput) {
   struct Case { int16_t u; int16_t trim_lo, trim_hi; };
-  // A running mean over 75 ticks: at least the sign and most of the size.
-  const Case cases[] = {{0, 0, 0}, {5, 60, 100}, {-5, -100, -60}, {10, 160, 200}, {-20, -400, -320}};
+  // The mean of the last 64 ticks: 2000 u / avoid_pwm permille.
+  const Case cases[] = {{0, 0, 0}, {5, 100, 100}, {-5, -100, -100}, {10, 200, 200}, {-20, -400, -400}};
   for (const auto& c : cases) {
     CalRun run(3000, 1500);
     ASSERT_EQ(run.turns(), Step::Straight);
@@ -153,7 +157,7 @@ TEST(AutoCal, StraightGivesTheTrimFromTheMeanOutput) {
         ASSERT_EQ(d.pwm, run.cfg.avoid_pwm);
       }
     }
-    EXPECT_EQ(k, lm::AutoCal::kStraightMs / run.cfg.tick_ms);  // 75 ticks
+    EXPECT_EQ(k, lm::AutoCal::kStraightMs / run.cfg.tick_ms);  // 125 ticks
     EXPECT_EQ(run.cal.step(), Step::Done);
     EXPECT_FALSE(run.cal.running());
     EXPECT_FALSE(d.follow);
@@ -166,39 +170,48 @@ TEST(AutoCal, StraightGivesTheTrimFromTheMeanOutput) {
 }
 
 // The trim is the mean of u over the straight's last ticks, rounded: a steady
-// u gives its own trim within one PWM step (20 permille at PWM 100). (A running
-// mean from 0 with a 32-tick time constant reached only 91 % of it in 75 ticks.)
+// u gives its own trim within one PWM step (20 permille at PWM 100), also when
+// the start of the straight (the controller bringing the robot round) differs.
+// (A running mean from 0 with a 32-tick time constant reached only 91 % of it.)
 TEST(AutoCal, TrimOfASteadyOutputIsUnbiased) {
   for (const int16_t u : {5, 10, 20, -20}) {
     CalRun run(3000, 1500);
     ASSERT_EQ(run.turns(), Step::Straight);
-    for (int k = 0; k < 1000 && run.cal.running(); ++k) run.straight(u);
+    for (int k = 0; k < 1000 && run.cal.running(); ++k) run.straight(k < 40 ? static_cast<int16_t>(-4 * u) : u);
     ASSERT_EQ(run.cal.step(), Step::Done);
     EXPECT_NEAR(run.robot.trim_permille, lm::trim_from_output(run.cfg, run.cfg.avoid_pwm, u), 20) << u;
   }
 }
 
 // Samples are taken only once a sensor is armed (after the crossing that set
-// its span): the grey readings of the first rise onto the line, near a `hi`
-// still growing, would go to the black accumulator. With a 1 mm blur (2 mm of
-// edge; the spin moves the sensor ~2.6 mm per tick) the turn still verifies.
-// (With a 3 mm blur it is noisy: ramp samples within span/8 = 81 LSB of an
-// extreme against the 8 LSB rule.)
+// its span), in the slow turn, from ticks whose samples all lie within span/16
+// of an extreme: the grey readings on the line's edge stay out. With blurred
+// edges (the sensor's spot, ~5 mm across) the turn still verifies; the
+// black level is within span/16 of the line's.
 TEST(AutoCal, BlurredEdgeStillVerifies) {
-  CalRun run(3000, 1500);
-  run.sim.blur_mm = 1;
-  run.turns();
-  EXPECT_EQ(run.cal.step(), Step::Straight) << lm::cal_status_name(run.cal.check().status);
-  EXPECT_LT(run.samples.black(1).sigma_x10(), 80);
+  for (const double blur_mm : {1.0, 2.5, 4.0}) {
+    CalRun run(3000, 1500);
+    run.sim.blur_mm = blur_mm;
+    run.turns();
+    EXPECT_EQ(run.cal.step(), Step::Straight) << blur_mm << ": " << lm::cal_status_name(run.cal.check().status);
+    for (uint8_t i = 0; i < 2; ++i) {
+      EXPECT_LT(run.samples.black(i).sigma_x10(), 10 * lm::AutoCal::limits().max_sigma_lsb) << blur_mm;
+      EXPECT_GE(run.samples.black(i).mean(), SpinSim::kBlack - (SpinSim::kBlack - SpinSim::kWhite) / 16) << blur_mm;
+    }
+  }
 }
 
-// A straight that loses the line fails (LostLine); the turn timing measured
-// before it is kept, the trim is not touched.
+// A straight that loses the line for more than kStraightLostMs fails
+// (LostLine); a shorter gap (the robot brought round after the spin) does
+// not. The turn timing measured before it is kept, the trim is not touched.
 TEST(AutoCal, LostLineOnTheStraight) {
   CalRun run(3000, 1500);
   run.robot.trim_permille = 33;
   ASSERT_EQ(run.turns(), Step::Straight);
+  const int gap = lm::AutoCal::kStraightLostMs / run.cfg.tick_ms;  // 20 ticks
+  for (int k = 0; k < gap; ++k) ASSERT_TRUE(run.straight(5, false).follow) << k;
   for (int k = 0; k < 10; ++k) run.straight(5);
+  for (int k = 0; k < gap; ++k) ASSERT_TRUE(run.straight(5, false).follow) << k;
   const lm::AutoCal::Drive d = run.straight(5, false);
   EXPECT_EQ(run.cal.step(), Step::LostLine);
   EXPECT_FALSE(run.cal.running());
@@ -222,7 +235,7 @@ TEST(AutoCal, NoLineTimesOut) {
     run.cfg.tick_ms = c.tick_ms;
     run.sim.offset_mm = 500;  // half a metre beside the line: white all round
     run.start();
-    EXPECT_EQ(run.run_while(Step::Slow), c.ticks) << c.tick_ms;
+    EXPECT_EQ(run.run_while(Step::Fast), c.ticks) << c.tick_ms;
     EXPECT_EQ(run.cal.step(), Step::NoLine);
     EXPECT_FALSE(run.cal.running());
     EXPECT_EQ(run.last.command, lm::kCoast);
@@ -279,13 +292,15 @@ TEST(AutoCal, StopAndIdle) {
   // start() again clears the samples.
   run.start();
   EXPECT_EQ(run.samples.white(0).count(), 0);
-  EXPECT_EQ(run.cal.step(), Step::Slow);
+  EXPECT_EQ(run.cal.step(), Step::Fast);
 }
 
-TEST(AutoCal, LimitsAreLooserOnCountOnly) {
+// Fewer samples than `cal white`/`cal black` and twice the noise a still
+// sensor may have (a moving spot sees some of the line's edge); the same contrast.
+TEST(AutoCal, LimitsAreLooserOnCountAndNoise) {
   const lm::CalLimits l = lm::AutoCal::limits();
   EXPECT_EQ(l.samples, 16);
-  EXPECT_EQ(l.max_sigma_lsb, lm::CalLimits{}.max_sigma_lsb);
+  EXPECT_EQ(l.max_sigma_lsb, 2 * lm::CalLimits{}.max_sigma_lsb);
   EXPECT_EQ(l.min_contrast_lsb, lm::CalLimits{}.min_contrast_lsb);
 }
 

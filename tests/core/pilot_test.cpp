@@ -419,7 +419,10 @@ struct AutoCalRig {
       uint16_t l[5], r[5];
       sim.samples(l, r);
       if (pilot.auto_cal().step() == lm::AutoCal::Step::Straight) {
-        for (int i = 0; i < 5; ++i) l[i] = static_cast<uint16_t>(340 + i % 3);  // the line's edge, left
+        for (int i = 0; i < 5; ++i) {  // the line's edge under the left sensor, the right on the floor
+          l[i] = static_cast<uint16_t>(340 + i % 3);
+          r[i] = static_cast<uint16_t>(lm_test::SpinSim::kWhite + i % 2);
+        }
       } else {
         ++spin_ticks;
       }

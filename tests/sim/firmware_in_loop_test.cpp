@@ -172,7 +172,7 @@ TEST_F(FirmwareTest, CalibrationOverSerialSurvivesAReset) {
 }
 
 // No serial line at all: a short press on the push-button (D8) starts `cal
-// auto` (the robot spins left at cal_pwm), a press while it runs stops it,
+// auto` (the robot first spins right at cal_fast_pwm), a press while it runs stops it,
 // and a long press starts. On the bench the sensors see no line, so a
 // calibration left alone ends refused, with the LED blinking. (The whole
 // calibration, spinning over a line and saved, is tests/sim/twin.)
@@ -195,7 +195,7 @@ TEST_F(FirmwareTest, ButtonStartsAndStopsCalAutoAndALongPressGoes) {
   press_ms(200);
   EXPECT_EQ(board.uart.find("# button: cal auto", from).size(), 1u);
   board.run_ms(200);
-  EXPECT_LT(board.bridge.command().left, 0) << "spinning left";
+  EXPECT_GT(board.bridge.command().left, 0) << "the fast turn spins right";
   EXPECT_EQ(board.bridge.command().right, -board.bridge.command().left);
   board.button.set_down(true);
   board.run_ms(60);  // two ticks down, and the motors stop with the second

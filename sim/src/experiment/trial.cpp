@@ -123,6 +123,8 @@ twin::TwinOptions twin_options(const TrialSpec& s) {
   const TrialVariation v = s.randomize ? draw_variation(s.seed) : TrialVariation{};
   o.ambient_mv = v.ambient_mv;
   const bool held = s.held;
+  // A held robot cannot spin over a line: it is calibrated by hand, over white then black.
+  if (held) o.procedure = twin::Procedure::Manual;
   o.tweak_world = [v, held](world::WorldParams& w) {
     apply(v, w);
     if (held) w.robot.motor.speed_constant_rpm_per_v = 0;  // the wheels turn nothing

@@ -18,7 +18,7 @@ RunConfig parse_run_config(const std::string& text, const std::string& name) {
   if (!j.is_object()) throw SimError(name + ": expected a JSON object {\"defaults\": ..., \"set\": {...}}");
   RunConfig c;
   c.name = name;
-  std::string preset = "tuned";
+  std::string preset = "tuned", procedure;
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (it.key() == "defaults") {
       if (!it->is_string() || (*it != "tuned" && *it != "paper"))
@@ -26,11 +26,16 @@ RunConfig parse_run_config(const std::string& text, const std::string& name) {
       preset = it->get<std::string>();
     } else if (it.key() == "set") {
       if (!it->is_object()) throw SimError(name + ": set: expected an object of parameter: value");
+    } else if (it.key() == "procedure") {
+      if (!it->is_string() || (*it != "auto" && *it != "manual" && *it != "none"))
+        throw SimError(name + ": procedure: expected \"auto\", \"manual\" or \"none\", got " + it->dump());
+      procedure = it->get<std::string>();
     } else if (it.key() != "comment" && it.key() != "description") {
-      throw SimError(name + ": unknown key '" + it.key() + "' (expected defaults, set, description)");
+      throw SimError(name + ": unknown key '" + it.key() + "' (expected defaults, set, procedure, description)");
     }
   }
   c.commands.push_back("defaults " + preset);
+  c.procedure = !procedure.empty() ? procedure : preset == "paper" ? "manual" : "auto";
   if (j.contains("set")) {
     for (auto it = j["set"].begin(); it != j["set"].end(); ++it) {
       std::string value;
@@ -54,7 +59,7 @@ RunConfig parse_run_config(const std::string& text, const std::string& name) {
 
 RunConfig load_run_config(const std::string& preset_or_file) {
   if (preset_or_file == "tuned" || preset_or_file == "paper")
-    return RunConfig{preset_or_file, {"defaults " + preset_or_file}};
+    return RunConfig{preset_or_file, {"defaults " + preset_or_file}, preset_or_file == "paper" ? "manual" : "auto"};
   std::ifstream f(preset_or_file);
   if (!f) throw SimError("--config: '" + preset_or_file + "' is neither a preset (tuned, paper) nor a readable file");
   std::stringstream ss;

@@ -47,7 +47,7 @@ class Run {
   void on_row(const TimedRow& r);
   void calibrate_sensors();
   void calibrate_on_mat();
-  Pose placed(const world::Track& t, double s_cm);
+  Pose placed(const world::Track& t, double s_cm, bool at_start);
   bool on_curve(double s_cm) const;
   double ir_level_mv(const world::Tcrt5000& s, double black_fraction, std::mt19937& rng) const;
 
@@ -95,7 +95,7 @@ Run::Run(const TwinOptions& opt)
   ir_r_ = world::Tcrt5000(wp_.ir_sensor(1));
   sonar_ = world::SonarModel(wp_.sonar);
 
-  robot_.reset(placed(track_, 0));
+  robot_.reset(placed(track_, 0, true));
   robot_.set_obstacles(&track_.obstacles());
 
   board_ = std::make_unique<Board>(opt.elf, [this] {
@@ -118,10 +118,10 @@ Run::Run(const TwinOptions& opt)
   arm_timers();
 }
 
-// Put down by hand at s on t: the start pose displaced by the options and,
+// Put down by hand at s on t: at the start displaced by the options, and,
 // randomised, within 1.5 cm and 5 degrees of the line.
-Pose Run::placed(const world::Track& t, double s_cm) {
-  double lateral = opt_.start_lateral_cm, heading_deg = opt_.start_heading_deg;
+Pose Run::placed(const world::Track& t, double s_cm, bool at_start) {
+  double lateral = at_start ? opt_.start_lateral_cm : 0, heading_deg = at_start ? opt_.start_heading_deg : 0;
   if (opt_.randomize) {
     lateral += std::uniform_real_distribution<double>(-1.5, 1.5)(rng_world_);
     heading_deg += std::uniform_real_distribution<double>(-5, 5)(rng_world_);
@@ -259,7 +259,7 @@ void Run::calibrate_sensors() {
 void Run::calibrate_on_mat() {
   floor_ = &mat_;
   robot_.set_obstacles(&mat_.obstacles());
-  robot_.reset(placed(mat_, kMatStartCm));
+  robot_.reset(placed(mat_, kMatStartCm, false));
   board_->run_ms(200);
   // Two turns at up to 12 s each, then the 1.5 s straight.
   const std::string reply = board_->command("cal auto", 30000);
@@ -268,7 +268,7 @@ void Run::calibrate_on_mat() {
   board_->run_ms(300);  // it has stopped: let it settle before it is lifted
   floor_ = &track_;
   robot_.set_obstacles(&track_.obstacles());
-  robot_.reset(placed(track_, 0));
+  robot_.reset(placed(track_, 0, true));
   board_->run_ms(200);
 }
 
@@ -287,8 +287,11 @@ TwinResult Run::go() {
     const std::string reply = board_->command(c);
     if (reply.rfind("OK", 0) != 0) throw SimError(cfg.name + ": the firmware refused '" + c + "': " + reply);
   }
-  if (opt_.procedure == Procedure::Auto) calibrate_on_mat();
-  else if (opt_.procedure == Procedure::Manual) calibrate_sensors();
+  Procedure procedure = opt_.procedure;
+  if (procedure == Procedure::FromConfig)
+    procedure = cfg.procedure == "manual" ? Procedure::Manual : cfg.procedure == "none" ? Procedure::None : Procedure::Auto;
+  if (procedure == Procedure::Auto) calibrate_on_mat();
+  else if (procedure == Procedure::Manual) calibrate_sensors();
   const std::string pwm_reply = board_->command("get base_pwm");
   const int pwm = std::atoi(pwm_reply.substr(pwm_reply.find('=') + 1).c_str());
   board_->start_streaming();

@@ -2,10 +2,13 @@
 // would type: a preset ("tuned", the firmware's default; "paper", exactly what
 // the paper prints) or a JSON file
 //
-//   {"defaults": "paper", "set": {"line_mode": "weighted", "kp": 200}}
+//   {"defaults": "paper", "set": {"line_mode": "weighted", "kp": 200}, "procedure": "manual"}
 //
 // ("defaults" optional, default "tuned"; "set" values are numbers or strings,
-// applied in file order after the preset).
+// applied in file order after the preset; "procedure" how the robot is
+// prepared before `go`: "auto" (the README's `cal auto`, the default for the
+// tuned preset), "manual" (the paper's `cal white` / `cal black`, the default
+// for the paper preset) or "none").
 //
 //   lmsim::twin::RunConfig c = lmsim::twin::load_run_config("paper");
 //   for (const auto& cmd : c.commands) board.command(cmd);
@@ -18,6 +21,7 @@ namespace lmsim::twin {
 struct RunConfig {
   std::string name;                   // "tuned", "paper" or the file name
   std::vector<std::string> commands;  // e.g. "defaults paper", "set kp 200"
+  std::string procedure = "auto";     // "auto", "manual" or "none"
 };
 
 // Throws SimError naming the file and key on bad input.

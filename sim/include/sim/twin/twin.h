@@ -33,6 +33,7 @@ namespace lmsim::twin {
 
 // How the robot is prepared before `go`.
 enum class Procedure {
+  FromConfig,  // what the configuration says (run_config.h): Auto for tuned, Manual for paper
   Auto,    // README: on a straight line (the mat, kMatCm long), `cal auto`; then at the start
   Manual,  // the paper's: over white `cal white`, over black `cal black`
   None,    // the firmware's defaults (or what --set gave it)
@@ -54,7 +55,7 @@ struct TwinOptions {
   double start_heading_deg = 0;  // and turned (+ = left)
   double ambient_mv = 0;         // IR ambient offset (sunlight)
   double max_time_s = 0;         // 0: 3 x the track at the nominal speed, + 30 s
-  Procedure procedure = Procedure::Auto;
+  Procedure procedure = Procedure::FromConfig;
   double camera_hz = 240;
   bool keep_trace = true;        // samples and serial lines for pictures/CSV
   // Called after the per-trial draw, before the robot is built: change any
