@@ -30,6 +30,14 @@ std::optional<uint32_t> status_stack_unused(const std::string& status) {
   return static_cast<uint32_t>(std::strtoul(digits, nullptr, 10));
 }
 
+// A parameter's value from `get NAME` ("OK NAME=VALUE").
+int get_int(Board& b, const std::string& name) {
+  const std::string reply = b.command("get " + name);
+  const size_t eq = reply.find('=');
+  if (reply.rfind("OK", 0) != 0 || eq == std::string::npos) throw SimError("bench: get " + name + ": " + reply);
+  return std::atoi(reply.c_str() + eq + 1);
+}
+
 }  // namespace
 
 BenchReport run_bench(const BenchOptions& opt) {
@@ -43,9 +51,10 @@ BenchReport run_bench(const BenchOptions& opt) {
     if (brake_at < 0 && c.brake_left && c.brake_right) brake_at = static_cast<double>(cycle) / 16000.0;
   });
   b.boot();
-  b.command("set ping_ms " + std::to_string(opt.ping_ms));
-  r.ping_ms = opt.ping_ms;
-  r.tick_ms = 50;
+  if (opt.ping_ms > 0) b.command("set ping_ms " + std::to_string(opt.ping_ms));
+  r.ping_ms = get_int(b, "ping_ms");
+  r.tick_ms = get_int(b, "tick_ms");
+  r.samples_to_avoid = get_int(b, "detect") + get_int(b, "confirm");
   b.ir.set_mv(kEdgeMv, kWhiteMv);
   b.command("go");
   b.run_ms(500);
@@ -86,7 +95,7 @@ BenchReport run_bench(const BenchOptions& opt) {
     echo.value = 150;
     b.command("stop");
     b.command("go");
-    b.run_ms(400 + static_cast<double>(opt.ping_ms) * i / opt.latency_trials);
+    b.run_ms(400 + static_cast<double>(r.ping_ms) * i / opt.latency_trials);
     brake_at = -1;
     const double t_appear = b.mcu.time_s() * 1000;
     echo.value = 15;
@@ -102,14 +111,14 @@ BenchReport run_bench(const BenchOptions& opt) {
   r.latency_mean_ms = sum / lat.size();
   r.latency_min_ms = *std::min_element(lat.begin(), lat.end());
   r.latency_max_ms = *std::max_element(lat.begin(), lat.end());
-  // Floor, at the best phase: the 5th near sample's ping starts 4 ping periods
-  // after the first, its echo takes the module's delay plus the round trip,
-  // the next tick consumes it, and the ADC burst (~1 ms) precedes the motor
-  // write. With equal periods pings start on the tick itself, so each sample
-  // waits for the following tick: 5 ticks in all.
+  // Floor, at the best phase: the last near sample's ping starts
+  // samples_to_avoid - 1 ping periods after the first, its echo takes the
+  // module's delay plus the round trip, the next tick consumes it, and the ADC
+  // burst (~1 ms) precedes the motor write. With equal periods pings start on
+  // the tick itself, so each sample waits for the following tick.
   const double echo_ms = (Hcsr04::kEchoDelayUs + 2 * 0.15 / Hcsr04::speed_of_sound_m_s(20) * 1e6) / 1000.0;
   r.latency_floor_ms = opt.ping_ms == r.tick_ms ? r.samples_to_avoid * r.tick_ms + 1.1
-                                                : (r.samples_to_avoid - 1) * opt.ping_ms + echo_ms + 1.1;
+                                                : (r.samples_to_avoid - 1) * r.ping_ms + echo_ms + 1.1;
 
   // Memory: the firmware counts the painted SRAM between the end of .bss and
   // the deepest stack use itself (`status` stack=N); the ELF's __heap_start says
@@ -145,7 +154,10 @@ void print_bench_table(std::ostream& out, const BenchReport& r) {
   row("CPU awake, ISRs included [%]", fmt("%.2f (streaming %.2f)", r.awake_pct, r.stream_awake_pct));
   row("obstacle at 15 cm -> brake, mean [ms]", fmt("%.1f  (min %.1f, max %.1f", r.latency_mean_ms, r.latency_min_ms,
                                                   r.latency_max_ms) + fmt(", %.0f trials)", r.latency_trials));
-  row(r.ping_ms == r.tick_ms ? "  floor: 5 ticks + ADC burst [ms]" : "  floor: 4 pings + echo + ADC burst [ms]",
+  const std::string n = std::to_string(r.samples_to_avoid);
+  row(r.ping_ms == r.tick_ms ? ("  floor: " + n + " ticks + ADC burst [ms]").c_str()
+                             : ("  floor: " + std::to_string(r.samples_to_avoid - 1) + (r.samples_to_avoid == 2 ? " ping" : " pings") +
+                                " + echo + ADC burst [ms]").c_str(),
       fmt("%.1f", r.latency_floor_ms));
   row("simulation speed [x real time]", fmt("%.1f", r.realtime_factor));
   row("static RAM (.data + .bss) [bytes]", std::to_string(r.static_ram_bytes));

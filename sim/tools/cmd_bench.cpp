@@ -15,7 +15,7 @@ Command add_bench(CLI::App& app) {
       ->check(CLI::Range(1.0, 600.0));
   sub->add_option("--latency-trials", opt->latency_trials, "obstacle appearances for the latency figure")
       ->check(CLI::Range(1, 1000));
-  sub->add_option("--ping-ms", opt->ping_ms, "ping period to configure (firmware default 50)")->check(CLI::Range(20, 1000));
+  sub->add_option("--ping-ms", opt->ping_ms, "ping period to configure (default: the firmware's own)")->check(CLI::Range(20, 1000));
   add_elf_option(sub, &opt->elf);
   return Command{sub, [opt, json] {
                    const BenchReport r = run_bench(*opt);

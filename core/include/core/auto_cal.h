@@ -21,7 +21,7 @@
 //            lag turns it on a little after the crossing).
 //   3 CHECK  the levels are verified like `cal black`'s (noise, contrast,
 //            polarity) and applied.
-//   4 STRAIGHT  follow the line at avoid_pwm for kStraightMs (2.5 s); the
+//   4 STRAIGHT  follow the line at avoid_pwm for kStraightMs (4 s); the
 //            controller output's mean over its last kTrimTicks ticks (after
 //            the start has settled) is the trim that drives it straight
 //            (robot_model.h).
@@ -52,9 +52,9 @@ class AutoCal {
  public:
   enum class Step : uint8_t { Idle = 0, Slow, Fast, Straight, Done, NoLine, Refused, LostLine };
   static constexpr uint16_t kTurnTimeoutMs = 12000;
-  static constexpr uint16_t kStraightMs = 2500;
+  static constexpr uint16_t kStraightMs = 4000;
   static constexpr uint16_t kStraightLostMs = 400;
-  static constexpr uint8_t kTrimTicks = 64;  // 64 x 255 fits the int16 sum
+  static constexpr uint8_t kTrimTicks = 128;  // 128 x 255 fits the int16 sum
 
   // The limits its levels must pass: fewer samples than `cal white`/`cal
   // black` (a line crossing gives a few ticks of black), and twice the noise

@@ -190,7 +190,7 @@ constexpr Config tuned_config() {
   c.avoid_aside_mm = 220;         // clears a 10 cm box with a 15 cm chassis
   c.avoid_return_deg = 90;        // turn back parallel to the line...
   c.avoid_pass_mm = 450;          // ...and drive past the box before curling back
-  c.recover_start_radius_mm = 700;  // a wide arc meets the line at ~45 degrees, not head-on
+  c.recover_start_radius_mm = 300;  // tight enough to come back from a leg that drifted away (docs/configurations.md)
   c.recover_radius_mm = 1200;
   c.search_timeout_ms = 20000;    // give up and stop instead of spinning forever
   c.watch = 1;                    // stop on a broken sensor (docs/faults.md)

@@ -20,12 +20,12 @@ struct BenchOptions {
   std::string elf;
   double seconds = 20;
   int latency_trials = 20;
-  int ping_ms = 50;
+  int ping_ms = 0;  // 0: the firmware's own (tuned 30 ms)
 };
 
 struct BenchReport {
-  int tick_ms = 50;
-  int ping_ms = 50;
+  int tick_ms = 0;  // the firmware's, read with `get`
+  int ping_ms = 0;
   // work per tick while following, telemetry off / on
   uint64_t ticks = 0;
   double work_mean_cycles = 0, work_max_cycles = 0;
@@ -34,7 +34,7 @@ struct BenchReport {
   double awake_pct = 0, stream_awake_pct = 0;
   // obstacle latency
   int latency_trials = 0;
-  int samples_to_avoid = 5;
+  int samples_to_avoid = 0;  // near pings from the first to AVOID: detect + confirm
   double latency_mean_ms = 0, latency_min_ms = 0, latency_max_ms = 0;
   double latency_floor_ms = 0;
   // speed

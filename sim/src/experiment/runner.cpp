@@ -13,6 +13,7 @@ Results run_plan(const Plan& plan, const RunOptions& opt, RunStats* stats) {
   std::vector<const TrialSpec*> unique;
   std::map<std::string, size_t> index_of;
   std::map<std::string, std::vector<size_t>> slots;  // group -> unique index per trial
+  std::vector<std::string> first_use;                  // unique index -> "group:k", for --trial
   size_t requested = 0;
   for (const Group& g : plan.groups) {
     std::vector<size_t>& s = slots[g.name];
@@ -23,6 +24,7 @@ Results run_plan(const Plan& plan, const RunOptions& opt, RunStats* stats) {
       if (it == index_of.end()) {
         it = index_of.emplace(key, unique.size()).first;
         unique.push_back(&t);
+        first_use.push_back(g.name + ":" + std::to_string(s.size()));
       }
       s.push_back(it->second);
     }
@@ -52,7 +54,7 @@ Results run_plan(const Plan& plan, const RunOptions& opt, RunStats* stats) {
     }
     if (!records[i].ok) {
       ++st.trials_failed;
-      if (st.failures.size() < 5) st.failures.push_back(records[i].error);
+      if (st.failures.size() < 5) st.failures.push_back("--trial " + first_use[i] + ": " + records[i].error);
     }
     st.simulated_s += records[i].sim_time_s;
     st.worker_wall_s += records[i].wall_time_s;

@@ -238,6 +238,14 @@ void Run::on_row(const TimedRow& r) {
   }
 }
 
+// What goes before `cal auto`: the preset, and the settings it uses itself.
+bool is_calibration_command(const std::string& c) {
+  if (c.rfind("defaults ", 0) == 0) return true;
+  for (const char* key : {"set cal_", "set track_mm", "set robot_measured", "set spin_"})
+    if (c.rfind(key, 0) == 0) return true;
+  return false;
+}
+
 void Run::calibrate_sensors() {
   // The paper's threshold calibration, as a user does it: sensors over white,
   // `cal white`; over black, `cal black`.
@@ -261,7 +269,7 @@ void Run::calibrate_on_mat() {
   robot_.set_obstacles(&mat_.obstacles());
   robot_.reset(placed(mat_, kMatStartCm, false));
   board_->run_ms(200);
-  // Two turns at up to 12 s each, then the 1.5 s straight.
+  // Two turns at up to 12 s each, then the 4 s straight.
   const std::string reply = board_->command("cal auto", 30000);
   res_.procedure_replies.push_back(reply);
   if (reply.rfind("OK", 0) != 0) throw SimError("cal auto on the calibration mat failed: " + reply);
@@ -283,15 +291,28 @@ TwinResult Run::go() {
   if (opt_.base_pwm > 0) commands.push_back("set base_pwm " + std::to_string(opt_.base_pwm));
   if (!opt_.controller.empty()) commands.push_back("set controller " + opt_.controller);
   commands.insert(commands.end(), opt_.extra_commands.begin(), opt_.extra_commands.end());
-  for (const std::string& c : commands) {
+  auto send = [&](const std::string& c) {
     const std::string reply = board_->command(c);
     if (reply.rfind("OK", 0) != 0) throw SimError(cfg.name + ": the firmware refused '" + c + "': " + reply);
-  }
+  };
   Procedure procedure = opt_.procedure;
   if (procedure == Procedure::FromConfig)
     procedure = cfg.procedure == "manual" ? Procedure::Manual : cfg.procedure == "none" ? Procedure::None : Procedure::Auto;
-  if (procedure == Procedure::Auto) calibrate_on_mat();
-  else if (procedure == Procedure::Manual) calibrate_sensors();
+  if (procedure == Procedure::Auto) {
+    // As a user does it: the preset and what the calibration itself uses
+    // (cal_pwm, track_mm, ...), `cal auto` on the shipped controller, then
+    // every other change, so that a configuration that cannot follow a line
+    // (an ablation) is still calibrated.
+    std::vector<std::string> after;
+    for (const std::string& c : commands)
+      if (is_calibration_command(c)) send(c);
+      else after.push_back(c);
+    calibrate_on_mat();
+    for (const std::string& c : after) send(c);
+  } else {
+    for (const std::string& c : commands) send(c);
+    if (procedure == Procedure::Manual) calibrate_sensors();
+  }
   const std::string pwm_reply = board_->command("get base_pwm");
   const int pwm = std::atoi(pwm_reply.substr(pwm_reply.find('=') + 1).c_str());
   board_->start_streaming();
