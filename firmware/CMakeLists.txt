@@ -14,7 +14,7 @@ if(LM_AVR)
 
   add_executable(linemaster main.cpp board_avr.cpp)
   target_link_libraries(linemaster PRIVATE lm_app lm_hal lm_avr_mcu lm_warnings)
-  lm_avr_firmware(linemaster FLASH_BUDGET 40000 RAM_BUDGET 1000)
+  lm_avr_firmware(linemaster FLASH_BUDGET 30720 RAM_BUDGET 512)  # docs/size.md
 
   # The same firmware with another tuned default (obstacle_mm 300, not 250): the
   # simulator's tests run it to check that lmsim reports what the ELF under test

@@ -14,56 +14,30 @@ namespace lmsim {
 namespace pins = lm::pins;
 
 Board::Board(const std::string& elf_path, Hcsr04::ResponseFn sonar_fn)
-    : mcu(elf_path), ir(mcu), sonar(mcu, std::move(sonar_fn)), bridge(mcu), uart(mcu), busy(mcu), button(mcu) {
+    : mcu(elf_path), ir(mcu), sonar(mcu, std::move(sonar_fn)), bridge(mcu), uart(mcu), busy(mcu), button(mcu), wiring_(mcu) {
   wire();
 }
 
 Board::Board(Mcu::Erased erased, Hcsr04::ResponseFn sonar_fn)
-    : mcu(erased), ir(mcu), sonar(mcu, std::move(sonar_fn)), bridge(mcu), uart(mcu), busy(mcu), button(mcu) {
+    : mcu(erased), ir(mcu), sonar(mcu, std::move(sonar_fn)), bridge(mcu), uart(mcu), busy(mcu), button(mcu), wiring_(mcu) {
   wire();
 }
 
-Board::~Board() {
-  for (const auto& w : wires_) avr_unconnect_irq(w.first, w.second);  // before the parts free their IRQs
-}
+Board::~Board() = default;  // wiring_ goes first: the wires are undone before the parts free their IRQs
 
 // The robot's wiring (docs/wiring.md), every pin from contract/pins.h.
 void Board::wire() {
-  connect(ir.irq(IrSensors::Left), mcu.adc_irq(pins::kIrLeft));
-  connect(ir.irq(IrSensors::Right), mcu.adc_irq(pins::kIrRight));
-  connect(mcu.pin_irq(pins::kSonarTrig), sonar.irq(Hcsr04::Trig));
-  connect(sonar.irq(Hcsr04::Echo), mcu.pin_irq(pins::kSonarEcho));
-  connect(mcu.pin_irq(pins::kLeftIn1), bridge.irq(L298n::In1));
-  connect(mcu.pin_irq(pins::kLeftIn2), bridge.irq(L298n::In2));
-  connect(mcu.pin_irq(pins::kRightIn3), bridge.irq(L298n::In3));
-  connect(mcu.pin_irq(pins::kRightIn4), bridge.irq(L298n::In4));
-  connect(mcu.timer1_pwm_irq(pins::kLeftEnable), bridge.irq(L298n::EnA));
-  connect(mcu.timer1_pwm_irq(pins::kRightEnable), bridge.irq(L298n::EnB));
-  avr_irq_register_notify(button.irq(), &Board::hold_button_level, this);
-  connect(button.irq(), mcu.pin_irq(pins::kButton));
-  connect(mcu.pin_irq(pins::kLed), busy.irq());
+  wiring_.sensors(ir, sonar, button);
+  wiring_.connect(mcu.pin_irq(pins::kLeftIn1), bridge.irq(L298n::In1));
+  wiring_.connect(mcu.pin_irq(pins::kLeftIn2), bridge.irq(L298n::In2));
+  wiring_.connect(mcu.pin_irq(pins::kRightIn3), bridge.irq(L298n::In3));
+  wiring_.connect(mcu.pin_irq(pins::kRightIn4), bridge.irq(L298n::In4));
+  wiring_.connect(mcu.timer1_pwm_irq(pins::kLeftEnable), bridge.irq(L298n::EnA));
+  wiring_.connect(mcu.timer1_pwm_irq(pins::kRightEnable), bridge.irq(L298n::EnB));
+  wiring_.connect(mcu.pin_irq(pins::kLed), busy.irq());
   // RXD/TXD (D0/D1): UartLink is on USART0 itself; simavr moves bytes, not pin levels.
   ir.set_mv(700, 700);
   uart.on_line([this](const SerialLine& l) { on_line(l); });
-}
-
-// Like a wire: from now on `to` follows `from`, starting with the level `from`
-// already carries (a part drives its output from its constructor on).
-void Board::connect(avr_irq_t* from, avr_irq_t* to) {
-  avr_connect_irq(from, to);
-  wires_.push_back({from, to});
-  if (!(avr_irq_get_flags(from) & IRQ_FLAG_INIT)) avr_raise_irq(from, from->value);
-}
-
-// simavr's port drives an input pin from PORTx (the pull-up) on every PORTx
-// write unless it is told the pin's level comes from outside: the button's
-// level holds against the firmware's writes to PORTB (the busy LED, every tick).
-void Board::hold_button_level(avr_irq_t* /*irq*/, uint32_t value, void* self) {
-  avr_ioport_external_t ext{};
-  ext.name = static_cast<unsigned char>(pins::kButton.port);
-  ext.mask = 1u << pins::kButton.bit;
-  ext.value = (value & 1u) << pins::kButton.bit;
-  avr_ioctl(static_cast<Board*>(self)->mcu.avr(), AVR_IOCTL_IOPORT_SET_EXTERNAL(pins::kButton.port), &ext);
 }
 
 void Board::on_line(const SerialLine& l) {

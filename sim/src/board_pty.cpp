@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <cstdio>
+#include <optional>
 
 #include "sim/error.h"
 #include "sim/ihex.h"
@@ -49,7 +50,17 @@ void WallPacer::pace(uint64_t sim_us) {
   }
 }
 
-PtyBoard::PtyBoard(const std::string& bootloader_hex) : mcu(Mcu::Erased{}), serial(mcu) {
+PtyBoard::PtyBoard(const std::string& bootloader_hex)
+    : mcu(Mcu::Erased{}),
+      serial(mcu),
+      ir(mcu),
+      sonar(mcu,
+            [this]() -> std::optional<double> {
+              if (distance_cm_ < 0) return std::nullopt;
+              return distance_cm_;
+            }),
+      button(mcu),
+      wiring_(mcu) {
   const HexImage boot = read_ihex(bootloader_hex, kFlashSize);
   if (boot.size() == 0) throw SimError(bootloader_hex + ": no data records");
   for (const auto& c : boot.chunks) {
@@ -62,6 +73,8 @@ PtyBoard::PtyBoard(const std::string& bootloader_hex) : mcu(Mcu::Erased{}), seri
   }
   mcu.load_hex(bootloader_hex);
   mcu.set_reset_vector(kBootStart);
+  wiring_.sensors(ir, sonar, button);  // D8 released: the button's line is high
+  ir.set_mv(700, 700);
 }
 
 const avr_t* PtyBoard::core() const { return const_cast<Mcu&>(mcu).avr(); }  // Mcu has no const avr()

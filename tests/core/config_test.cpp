@@ -78,7 +78,7 @@ TEST(Config, TunedDiffersFromThePaperAsDocumented) {
   EXPECT_EQ(c.avoid_stop_ms, 300);
   EXPECT_EQ(c.avoid_reverse_mm, 80);
   EXPECT_EQ(c.avoid_turn_deg, 90);
-  EXPECT_EQ(c.avoid_aside_mm, 220);
+  EXPECT_EQ(c.avoid_aside_mm, 280);
   EXPECT_EQ(c.avoid_return_deg, 90);
   EXPECT_EQ(c.avoid_pass_mm, 450);
   EXPECT_EQ(c.recover_start_radius_mm, 300);

@@ -179,7 +179,7 @@ TEST(ObstacleFsm, AvoidWithBypassPhases) {
 }
 
 // Phase lengths from the robot model, for the tuned manoeuvre at 20 ms on the
-// nominal robot: stop 300 ms, reverse 80 mm, turn 90 deg, aside 220 mm,
+// nominal robot: stop 300 ms, reverse 80 mm, turn 90 deg, aside 280 mm,
 // return 90 deg, pass 450 mm.
 TEST(ObstacleFsm, TunedManoeuvrePhaseTicks) {
   auto fp = make_fsm(State::Avoid, lm::tuned_config());
@@ -189,7 +189,7 @@ TEST(ObstacleFsm, TunedManoeuvrePhaseTicks) {
       {lm::AvoidPhase::Stop, 15, lm::kBrake},
       {lm::AvoidPhase::Reverse, 16, {-100, -100, false}},
       {lm::AvoidPhase::Turn, 50, {-54, 54, false}},
-      {lm::AvoidPhase::Aside, 45, {100, 100, false}},
+      {lm::AvoidPhase::Aside, 57, {100, 100, false}},
       {lm::AvoidPhase::Return, 50, {54, -54, false}},
       {lm::AvoidPhase::Pass, 91, {100, 100, false}},
   };

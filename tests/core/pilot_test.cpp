@@ -324,12 +324,12 @@ TEST(Pilot, StuckSensorWhileSearchingIsAFault) {
 
 // An obstacle that stays: AVOID twice (tuned avoid_tries 2), and the third
 // entry stops the pilot (Stop::Obstacle). The tuned manoeuvre on the nominal
-// robot is 267 ticks (obstacle_fsm_test.cpp, TunedManoeuvrePhaseTicks).
+// robot is 279 ticks (obstacle_fsm_test.cpp, TunedManoeuvrePhaseTicks).
 TEST(Pilot, AvoidGivesUpAfterTries) {
   Rig rig(lm::tuned_config());
   lm::PilotOutputs out{};
   // DETECT on tick 1, AVOID on tick 2, then two manoeuvres.
-  EXPECT_EQ(rig.ticks_until_stopped(340, 100, {echo_mm(150)}, &out), 2 + 2 * 267);
+  EXPECT_EQ(rig.ticks_until_stopped(340, 100, {echo_mm(150)}, &out), 2 + 2 * 279);
   EXPECT_EQ(out.stopped, Stop::Obstacle);
   EXPECT_EQ(out.state, State::Avoid);
   EXPECT_EQ(out.command, lm::kCoast);

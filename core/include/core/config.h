@@ -187,7 +187,7 @@ constexpr Config tuned_config() {
   c.avoid_tries = 2;              // an obstacle that stays: stop after two tries
   c.avoid_stop_ms = 300;
   c.avoid_reverse_mm = 80;
-  c.avoid_aside_mm = 220;         // clears a 10 cm box with a 15 cm chassis
+  c.avoid_aside_mm = 280;         // clears a 10 cm box with a 15 cm chassis and a turn ~20 degrees short
   c.avoid_return_deg = 90;        // turn back parallel to the line...
   c.avoid_pass_mm = 450;          // ...and drive past the box before curling back
   c.recover_start_radius_mm = 300;  // tight enough to come back from a leg that drifted away (docs/configurations.md)

@@ -26,6 +26,7 @@
 #include "sim/mcu.h"
 #include "sim/parts/busy_pin.h"
 #include "sim/parts/button.h"
+#include "sim/wiring.h"
 #include "sim/parts/hcsr04.h"
 #include "sim/parts/ir_sensors.h"
 #include "sim/parts/l298n.h"
@@ -85,11 +86,9 @@ class Board {
   bool wait_for_line(const std::function<bool(const std::string&)>& match, double timeout_ms, size_t from,
                      std::string* line);
   void wire();
-  void connect(avr_irq_t* from, avr_irq_t* to);
   void on_line(const SerialLine& l);
-  static void hold_button_level(avr_irq_t* irq, uint32_t value, void* self);
 
-  std::vector<std::pair<avr_irq_t*, avr_irq_t*>> wires_;
+  Wiring wiring_;  // after the parts: destroyed first
   TelemetryLayout layout_;
   std::string header_error_;  // the last header lacked a column: why
   std::vector<TimedRow> rows_;

@@ -10,8 +10,14 @@
 // a serial monitor sees the application's output at its real rate. A free-run
 // application runs as fast as the host allows (about 10x).
 //
+// As a bench it also has the robot's sensors and the button, wired as on the
+// robot (docs/wiring.md): both IR inputs (700 mV, white floor, until set),
+// the HC-SR04 (no echo until a distance is set) and D8 released.
+//
 //   lmsim::PtyBoard nano("build/avr/bin/optiboot_atmega328.hex");
 //   std::cout << nano.port() << "\n";   // avrdude -c arduino -P /dev/pts/7 ...
+//   nano.ir.set_mv(3900, 700);           // left sensor over the line
+//   nano.set_distance_cm(15);            // a box 15 cm ahead
 //   nano.run([] { return !stop_requested; }, {});
 #pragma once
 #include <stdint.h>
@@ -21,7 +27,11 @@
 #include <string>
 
 #include "sim/mcu.h"
+#include "sim/parts/button.h"
+#include "sim/parts/hcsr04.h"
+#include "sim/parts/ir_sensors.h"
 #include "sim/parts/pty_serial.h"
+#include "sim/wiring.h"
 
 struct avr_t;
 
@@ -72,15 +82,24 @@ class PtyBoard {
   void write_flash_hex(std::ostream& out) const;
   bool application_blank() const;
 
+  // The echo the sonar gives: a distance in cm, or none (< 0).
+  void set_distance_cm(double cm) { distance_cm_ = cm; }
+  double distance_cm() const { return distance_cm_; }
+
   Mcu mcu;
   PtySerial serial;
+  IrSensors ir;
+  Hcsr04 sonar;
+  Button button;
 
  private:
   void watch_progress();
   void event(const std::string& what) const;
   const avr_t* core() const;
 
+  Wiring wiring_;  // after the parts: destroyed first
   std::function<void(const std::string&)> on_event_;
+  double distance_cm_ = -1;
   int resets_seen_ = -1;
   bool app_started_ = false;
   bool blank_ = true;
