@@ -12,7 +12,9 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_CXX_EXTENSIONS ON)
 if(LM_AVR)
-  set(CMAKE_CXX_STANDARD 14)  # gnu++14: the newest avr-g++ 5.4 does fully
+  # gnu++11, because the Arduino IDE compiles the sketch (make arduino) with
+  # -std=gnu++11 and no way to change it: what builds here builds there.
+  set(CMAKE_CXX_STANDARD 11)
 else()
   set(CMAKE_CXX_STANDARD 17)
   set(CMAKE_CXX_EXTENSIONS OFF)
@@ -47,6 +49,7 @@ add_subdirectory(core)
 add_subdirectory(firmware)
 if(LM_AVR)
   add_subdirectory(hal)
+  add_subdirectory(arduino)  # after every target linemaster links
   include(toolchain/optiboot.cmake OPTIONAL)
   add_subdirectory(tests/avr)
 else()

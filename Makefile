@@ -10,7 +10,7 @@ HEX   ?= build/avr/bin/linemaster.hex
 LMSIM := build/host/bin/lmsim
 SIM_ARGS ?= --track paper --out out/
 
-.PHONY: all deps avr host test sim flash clean
+.PHONY: all deps avr host test sim flash arduino clean
 
 all: avr host
 
@@ -34,6 +34,12 @@ sim: avr host
 # Flash a real Nano (Optiboot, 115200) or an old-bootloader clone with BAUD=57600.
 flash: avr
 	avrdude -p m328p -c arduino -P $(PORT) -b $(BAUD) -D -U flash:w:$(HEX):i
+
+# The Arduino IDE sketch (docs/arduino.md): `make avr` writes it, this also
+# compiles it as the IDE's Verify does and prints the IDE's size report.
+arduino: avr
+	@echo "sketch: build/arduino/LineMaster/LineMaster.ino (for the IDE: build/arduino/LineMaster.zip)"
+	@arduino/verify.sh build/arduino/LineMaster build/arduino/verify
 
 clean:
 	rm -rf build out

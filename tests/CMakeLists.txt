@@ -13,3 +13,4 @@ add_subdirectory(contract)
 add_subdirectory(core)
 add_subdirectory(firmware)
 add_subdirectory(sim)
+add_subdirectory(arduino)  # after sim: uses lmsim and LM_FIRMWARE_ELF

@@ -9,7 +9,7 @@ simavr libsimavr-dev libelf-dev
 googletest libgtest-dev
 libcli11-dev nlohmann-json3-dev
 python3 python3-matplotlib
-arduino-core-avr"
+arduino-core-avr arduino-builder"
 
 missing=""
 for p in $PACKAGES; do

@@ -60,7 +60,13 @@ class AutoCal {
   // black` (a line crossing gives a few ticks of black), and twice the noise
   // of a still sensor: a moving spot's samples include some of the line's
   // edge, where the spot is not quite all on the tape (docs/calibration.md).
-  static CalLimits limits() { return CalLimits{16, 16, 100}; }
+  static CalLimits limits() {
+    CalLimits l;  // C++11: a struct with member initialisers takes no braced list
+    l.samples = 16;
+    l.max_sigma_lsb = 16;
+    l.min_contrast_lsb = 100;
+    return l;
+  }
 
   struct Drive {
     bool follow;           // run the line controller at pwm (STRAIGHT)

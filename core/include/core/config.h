@@ -103,7 +103,10 @@ struct Robot {
 static_assert(sizeof(Robot) == 12, "Robot has no padding");
 
 // The presets are constexpr: the firmware keeps them as flash images and
-// copies them in place instead of building a Config on the stack.
+// copies them in place instead of building a Config on the stack. They are
+// written as C++11 constexpr functions (one return, every field in struct
+// order, -Wmissing-field-initializers catches a missing one) because the
+// Arduino IDE compiles the sketch with -std=gnu++11 (docs/arduino.md).
 
 // Set only for the test firmware linemaster_variant.elf (firmware/CMakeLists.txt),
 // which checks that lmsim reports the defaults of the ELF it runs.
@@ -112,51 +115,52 @@ static_assert(sizeof(Robot) == 12, "Robot has no padding");
 #endif
 
 constexpr Config paper_config() {
-  Config c{};
-  c.tick_ms = 50;
-  c.ping_period_ms = 50;
-  c.samples_per_tick = 1;
-  c.line_mode = LineMode::Binary;
-  c.steer_toward = 0;
-  c.lost_samples = 10;
-  c.controller = ControllerKind::Pid;
-  c.kp_milli = 4800;
-  c.ki_milli = 22000;
-  c.kd_milli = 180;
-  c.integral_limit_milli = 50000;
-  c.conditional_integration = 0;
-  c.base_pwm = 150;
-  c.onoff_pwm = 60;
-  c.turn_slowdown_pct = 0;
-  c.gain_ref_pwm = 0;
-  c.obstacle_mm = 200;
-  c.detect_samples = 3;
-  c.confirm_samples = 2;
-  c.echo_forgive = 0;
-  c.near_window = 0;
-  c.avoid_tries = 0;
-  c.temperature_dc = 200;
-  // The printed manoeuvre (brake 1 s, reverse 0.5 s, turn ~90 deg in 1 s,
-  // forward 10 cm) in what it achieves on the paper's robot: 0.5 s at PWM 100
-  // is 124 mm (docs/configurations.md).
-  c.avoid_stop_ms = 1000;
-  c.avoid_reverse_mm = 124;
-  c.avoid_turn_deg = 90;
-  c.avoid_aside_mm = 100;
-  c.avoid_return_deg = 0;
-  c.avoid_pass_mm = 0;
-  c.avoid_pwm = 100;
-  c.avoid_turn_pwm = 54;  // ~90 degrees in 1 s, spinning on the 14 cm wheel track (docs/twin.md)
-  c.recover_ms = 5000;
-  c.recover_start_radius_mm = 50;
-  c.recover_radius_mm = 300;
-  c.recover_pwm = 100;
-  c.recover_turn = TurnDir::Right;
-  c.search_pwm = 100;
-  c.search_turn = TurnDir::LastSeen;
-  c.search_timeout_ms = 0;
-  c.watch = 0;
-  return c;
+  return Config{
+      4800,                  // kp_milli
+      22000,                 // ki_milli
+      180,                   // kd_milli
+      50000,                 // integral_limit_milli
+      50,                    // tick_ms
+      50,                    // ping_period_ms
+      200,                   // obstacle_mm
+      200,                   // temperature_dc
+      // The printed manoeuvre (brake 1 s, reverse 0.5 s, turn ~90 deg in 1 s,
+      // forward 10 cm) in what it achieves on the paper's robot: 0.5 s at PWM 100
+      // is 124 mm (docs/configurations.md).
+      1000,                  // avoid_stop_ms
+      124,                   // avoid_reverse_mm
+      90,                    // avoid_turn_deg
+      100,                   // avoid_aside_mm
+      0,                     // avoid_return_deg
+      0,                     // avoid_pass_mm
+      5000,                  // recover_ms
+      50,                    // recover_start_radius_mm
+      300,                   // recover_radius_mm
+      0,                     // search_timeout_ms
+      1,                     // samples_per_tick
+      LineMode::Binary,      // line_mode
+      0,                     // steer_toward
+      10,                    // lost_samples
+      ControllerKind::Pid,   // controller
+      0,                     // conditional_integration
+      150,                   // base_pwm
+      60,                    // onoff_pwm
+      0,                     // turn_slowdown_pct
+      0,                     // gain_ref_pwm
+      3,                     // detect_samples
+      2,                     // confirm_samples
+      0,                     // echo_forgive
+      0,                     // near_window
+      0,                     // avoid_tries
+      100,                   // avoid_pwm
+      54,                    // avoid_turn_pwm: ~90 deg in 1 s on the 14 cm wheel track (docs/twin.md)
+      100,                   // recover_pwm
+      TurnDir::Right,        // recover_turn
+      100,                   // search_pwm
+      TurnDir::LastSeen,     // search_turn
+      0,                     // watch
+      {0, 0},                // spare
+  };
 }
 
 // The nominal robot until `cal auto` measures this one (docs/twin.md: 0.003
@@ -164,37 +168,52 @@ constexpr Config paper_config() {
 // 70 takes 2.78 s, at 140 1.20 s).
 constexpr Robot nominal_robot() { return Robot{2781, 1195, 0, 140, 70, 140, 0, 0}; }
 
-// Every difference from paper_config() is listed, with the figure behind it,
-// in docs/configurations.md.
+// Every difference from paper_config() is marked "paper:" and listed, with
+// the figure behind it, in docs/configurations.md.
 constexpr Config tuned_config() {
-  Config c = paper_config();
-  c.tick_ms = 20;                 // 50 Hz: 1.4 cm per tick at PWM 255
-  c.ping_period_ms = 30;          // a fresh distance every 30 ms: the brake within ~60 ms
-  c.samples_per_tick = 5;         // 5-sample median within the tick: no 100 ms filter lag
-  c.line_mode = LineMode::Weighted;
-  c.steer_toward = 1;             // the printed sign steers away from the line
-  c.lost_samples = 25;            // 0.5 s, as the paper's 10 ticks of 50 ms
-  c.kp_milli = 100000;
-  c.ki_milli = 10000;
-  c.kd_milli = 10000;
-  c.conditional_integration = 1;
-  c.turn_slowdown_pct = 60;       // slow down in tight turns
-  c.gain_ref_pwm = 150;           // the gains were tuned at PWM 150
-  c.obstacle_mm = LM_TUNED_OBSTACLE_MM;  // 250: stop margin
-  c.detect_samples = 1;           // one near ping: DETECT (keeps following)
-  c.confirm_samples = 1;          // two near pings of the last three: AVOID (brake)
-  c.near_window = 3;
-  c.avoid_tries = 2;              // an obstacle that stays: stop after two tries
-  c.avoid_stop_ms = 300;
-  c.avoid_reverse_mm = 80;
-  c.avoid_aside_mm = 220;         // clears a 10 cm box with a 15 cm chassis
-  c.avoid_return_deg = 90;        // turn back parallel to the line...
-  c.avoid_pass_mm = 450;          // ...and drive past the box before curling back
-  c.recover_start_radius_mm = 700;  // a wide arc meets the line at ~45 degrees, not head-on
-  c.recover_radius_mm = 1200;
-  c.search_timeout_ms = 20000;    // give up and stop instead of spinning forever
-  c.watch = 1;                    // stop on a broken sensor (docs/faults.md)
-  return c;
+  return Config{
+      100000,                // kp_milli                  paper: 4800
+      10000,                 // ki_milli                  paper: 22000
+      10000,                 // kd_milli                  paper: 180
+      50000,                 // integral_limit_milli
+      20,                    // tick_ms                   paper: 50; 50 Hz, 1.4 cm per tick at PWM 255
+      30,                    // ping_period_ms            paper: 50; the brake within ~60 ms
+      LM_TUNED_OBSTACLE_MM,  // obstacle_mm               paper: 200; 250, the stop margin
+      200,                   // temperature_dc
+      300,                   // avoid_stop_ms             paper: 1000
+      80,                    // avoid_reverse_mm          paper: 124
+      90,                    // avoid_turn_deg
+      220,                   // avoid_aside_mm            paper: 100; clears a 10 cm box with a 15 cm chassis
+      90,                    // avoid_return_deg          paper: 0; turn back parallel to the line...
+      450,                   // avoid_pass_mm             paper: 0; ...and drive past the box, then curl back
+      5000,                  // recover_ms
+      700,                   // recover_start_radius_mm   paper: 50; a wide arc meets the line at ~45 degrees
+      1200,                  // recover_radius_mm         paper: 300
+      20000,                 // search_timeout_ms         paper: 0; stop instead of spinning forever
+      5,                     // samples_per_tick          paper: 1; 5-sample median in the tick, no filter lag
+      LineMode::Weighted,    // line_mode                 paper: Binary
+      1,                     // steer_toward              paper: 0; the printed sign steers away from the line
+      25,                    // lost_samples              paper: 10; 0.5 s, as the paper's 10 ticks of 50 ms
+      ControllerKind::Pid,   // controller
+      1,                     // conditional_integration   paper: 0
+      150,                   // base_pwm
+      60,                    // onoff_pwm
+      60,                    // turn_slowdown_pct         paper: 0; slow down in tight turns
+      150,                   // gain_ref_pwm              paper: 0; the gains were tuned at PWM 150
+      1,                     // detect_samples            paper: 3; one near ping: DETECT (keeps following)
+      1,                     // confirm_samples           paper: 2; two near pings of the last three: AVOID
+      0,                     // echo_forgive
+      3,                     // near_window               paper: 0
+      2,                     // avoid_tries               paper: 0; an obstacle that stays: stop after two
+      100,                   // avoid_pwm
+      54,                    // avoid_turn_pwm
+      100,                   // recover_pwm
+      TurnDir::Right,        // recover_turn
+      100,                   // search_pwm
+      TurnDir::LastSeen,     // search_turn
+      1,                     // watch                     paper: 0; stop on a broken sensor (docs/faults.md)
+      {0, 0},                // spare
+  };
 }
 
 }  // namespace lm

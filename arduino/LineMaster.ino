@@ -1,0 +1,21 @@
+// LineMaster firmware for the LineMaster Pro line-following robot, as an Arduino sketch.
+//
+// Open this file in the Arduino IDE (1.8 or 2.x), then:
+//   Tools > Board      Arduino AVR Boards > Arduino Nano
+//   Tools > Processor  ATmega328P                      (Nanos with Optiboot, 115200 baud)
+//                      ATmega328P (Old Bootloader)     (most clones; try it if upload says "not in sync")
+//   Tools > Port       COM3 (Windows), /dev/cu.usbserial-... or /dev/cu.wchusbserial... (macOS),
+//                      /dev/ttyUSB0 (Linux)
+//   Sketch > Upload
+// Then Tools > Serial Monitor at 115200 baud, "Both NL & CR"; wait for the `# LineMaster`
+// boot lines before sending anything, and type `help`. Wiring, commands and calibration:
+// README.md and docs/ of the LineMaster repository.
+//
+// This file is empty on purpose. The firmware is the code under src/, copied from the
+// repository by `make arduino` (do not edit it here if you want to send changes back:
+// edit the repository and run `make arduino` again). src/firmware/main.cpp has main(), so
+// the IDE links none of the Arduino core: no setup()/loop(), and the firmware's own
+// drivers own Timer0, Timer1, Timer2, the USART, the ADC and the watchdog. Arduino calls
+// that need those (Serial, millis, delay, analogWrite, tone) do not work here: using
+// Serial or millis() makes the link fail with "multiple definition of `__vector_18'" (or
+// `__vector_16'): the interrupt vectors are taken.

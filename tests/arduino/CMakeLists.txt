@@ -1,0 +1,19 @@
+# The Arduino IDE sketch (make avr writes build/arduino/LineMaster/, docs/arduino.md):
+# compiled with Debian's arduino-builder as the IDE's Verify does, judged by the
+# IDE's size limit, and run in lmsim on the example traces, where it must decide
+# exactly as linemaster.elf does. Skipped (exit 77) where arduino-builder is missing.
+set(LM_SKETCH_TEST ${CMAKE_CURRENT_SOURCE_DIR}/sketch_test.sh)
+set(LM_SKETCH_BUILD ${CMAKE_CURRENT_BINARY_DIR}/ide)
+file(GLOB LM_SKETCH_TRACES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/sim/traces/*.csv ${PROJECT_SOURCE_DIR}/sim/traces/*.log)
+list(APPEND LM_SKETCH_TRACES ${PROJECT_SOURCE_DIR}/tests/sim/data/tampered_trace.log)
+
+add_test(NAME arduino_sketch_compiles
+         COMMAND ${LM_SKETCH_TEST} compile ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/build/arduino/LineMaster
+                 ${LM_SKETCH_BUILD} ${LM_FIRMWARE_ELF})
+set_tests_properties(arduino_sketch_compiles PROPERTIES FIXTURES_SETUP arduino_sketch SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+add_test(NAME arduino_sketch_fits_nano COMMAND ${LM_SKETCH_TEST} fits ${LM_SKETCH_BUILD})
+add_test(NAME arduino_sketch_decides_as_make_build
+         COMMAND ${LM_SKETCH_TEST} replay ${LM_SKETCH_BUILD} $<TARGET_FILE:lmsim> ${LM_FIRMWARE_ELF} ${LM_SKETCH_TRACES})
+set_tests_properties(arduino_sketch_fits_nano arduino_sketch_decides_as_make_build PROPERTIES
+                     FIXTURES_REQUIRED arduino_sketch SKIP_RETURN_CODE 77 TIMEOUT 600)
