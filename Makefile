@@ -36,10 +36,14 @@ flash: avr
 	avrdude -p m328p -c arduino -P $(PORT) -b $(BAUD) -D -U flash:w:$(HEX):i
 
 # The Arduino IDE sketch (docs/arduino.md): `make avr` writes it, this also
-# compiles it as the IDE's Verify does and prints the IDE's size report.
+# compiles it as the IDE's Verify does and prints the IDE's size reports: with
+# the IDE's own flags (too big for a Nano), then with arduino/platform.local.txt.
 arduino: avr
 	@echo "sketch: build/arduino/LineMaster/LineMaster.ino (for the IDE: build/arduino/LineMaster.zip)"
-	@arduino/verify.sh build/arduino/LineMaster build/arduino/verify
+	@echo "--- Verify, the IDE as installed:"
+	-@arduino/verify.sh build/arduino/LineMaster build/arduino/verify-stock
+	@echo "--- Verify with arduino/platform.local.txt beside the core's platform.txt:"
+	@arduino/verify.sh build/arduino/LineMaster build/arduino/verify atmega328 arduino/platform.local.txt
 
 clean:
 	rm -rf build out

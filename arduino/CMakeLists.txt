@@ -78,6 +78,7 @@ add_custom_command(OUTPUT ${lm_stamp}
   COMMAND ${CMAKE_COMMAND} -E touch ${lm_stamp}
   WORKING_DIRECTORY ${LM_ARDUINO_OUT}
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sketch.cmake ${CMAKE_CURRENT_SOURCE_DIR}/LineMaster.ino
+          ${CMAKE_CURRENT_SOURCE_DIR}/platform.local.txt
           ${PROJECT_SOURCE_DIR}/LICENSE ${lm_args} ${lm_sources} ${lm_headers}
   COMMENT "Arduino sketch: build/arduino/LineMaster/LineMaster.ino and LineMaster.zip"
   VERBATIM)

@@ -6,9 +6,10 @@
 #   LM_SOURCES       the .cpp files linemaster.elf is built from (absolute)
 #   LM_INCLUDE_DIRS  their -I folders (absolute)
 #
-# The sketch is LineMaster/LineMaster.ino (arduino/LineMaster.ino: comments only)
-# and LineMaster/src/, where every source and every header it includes keeps its
-# path in the repository (src/core/src/pid.cpp, src/core/include/core/pid.h).
+# The sketch is LineMaster/LineMaster.ino (arduino/LineMaster.ino: comments only),
+# LineMaster/platform.local.txt (arduino/platform.local.txt) and LineMaster/src/,
+# where every source and every header it includes keeps its path in the
+# repository (src/core/src/pid.cpp, src/core/include/core/pid.h).
 # The IDE passes no -I for a sketch's own folders, so each `#include "dir/x.h"`
 # that the build resolves through an -I folder becomes the relative path to that
 # file (`#include "../include/core/pid.h"`); no other byte changes. Files are
@@ -94,6 +95,9 @@ endforeach()
 
 file(READ ${LM_ROOT}/arduino/LineMaster.ino ino)
 lm_write_if_changed(${sketch}/LineMaster.ino "${ino}")
+# The size flags the IDE lacks (docs/arduino.md); the IDE neither compiles nor shows a .txt.
+file(READ ${LM_ROOT}/arduino/platform.local.txt local)
+lm_write_if_changed(${sketch}/platform.local.txt "${local}")
 
 # The MIT part of LICENSE: the sketch is built only from MIT folders.
 file(READ ${LM_ROOT}/LICENSE licence)

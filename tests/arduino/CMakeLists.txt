@@ -1,11 +1,16 @@
 # The Arduino IDE sketch (make avr writes build/arduino/LineMaster/, docs/arduino.md):
-# compiled with Debian's arduino-builder as the IDE's Verify does, judged by the
-# IDE's size limit, and run in lmsim on the example traces, where it must decide
-# exactly as linemaster.elf does. Skipped (exit 77) where arduino-builder is missing.
+# compiled with Debian's arduino-builder as the IDE's Verify does (as installed,
+# and with arduino/platform.local.txt), judged by the IDE's size limit, and run
+# in lmsim, where it must decide exactly as linemaster.elf does: the recorded
+# trace with --expect-match (it matches; the tampered copy is caught), the
+# example waveforms tick by tick. Skipped (exit 77) where arduino-builder is missing.
 set(LM_SKETCH_TEST ${CMAKE_CURRENT_SOURCE_DIR}/sketch_test.sh)
 set(LM_SKETCH_BUILD ${CMAKE_CURRENT_BINARY_DIR}/ide)
-file(GLOB LM_SKETCH_TRACES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/sim/traces/*.csv ${PROJECT_SOURCE_DIR}/sim/traces/*.log)
-list(APPEND LM_SKETCH_TRACES ${PROJECT_SOURCE_DIR}/tests/sim/data/tampered_trace.log)
+file(GLOB LM_SKETCH_WAVEFORMS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/sim/traces/*.csv)
+set(LM_SKETCH_TRACES
+    ${PROJECT_SOURCE_DIR}/sim/traces/recorded_twin_run.log=0
+    ${PROJECT_SOURCE_DIR}/tests/sim/data/tampered_trace.log=1
+    ${LM_SKETCH_WAVEFORMS})
 
 add_test(NAME arduino_sketch_compiles
          COMMAND ${LM_SKETCH_TEST} compile ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/build/arduino/LineMaster

@@ -3,17 +3,23 @@
 #
 #   compile SOURCE_DIR SKETCH_DIR OUT MAKE_ELF
 #       arduino/verify.sh compiles the sketch as the IDE's Verify does (board
-#       arduino:avr:nano) into OUT. Passes when it compiles and links (a sketch
-#       that is only too big passes here; `fits` judges that), none of the
-#       Arduino core is linked (no setup/loop, Serial, millis or Timer0
-#       interrupt of its own) and the interrupt vectors are those of MAKE_ELF.
+#       arduino:avr:nano) twice: OUT/stock with the core as installed, and
+#       OUT/local with arduino/platform.local.txt beside its platform.txt (what
+#       docs/arduino.md tells users to do). Passes when both compile and link
+#       (a sketch that is only too big passes here; `fits` judges that), the
+#       local build really used the file's flags, none of the Arduino core is
+#       linked (no setup/loop, Serial, millis or Timer0 interrupt of its own)
+#       and the interrupt vectors are those of MAKE_ELF.
 #   fits OUT
-#       the IDE's verdict: the size against the board's maximum (30 720 B on
-#       the Nano, both bootloaders), as Verify and Upload report it.
-#   replay OUT LMSIM MAKE_ELF TRACE...
-#       every TRACE through `lmsim replay` with MAKE_ELF and with the sketch's
-#       ELF: the per-tick decisions (--out CSV), everything the firmware
-#       printed (--serial-log) and lmsim's verdict must be identical.
+#       the IDE's verdict on OUT/local: flash and static RAM against the
+#       board's maximum (30 720 B flash on the Nano with either bootloader,
+#       2048 B RAM), as Verify and Upload report it; prints OUT/stock's too.
+#   replay OUT LMSIM MAKE_ELF TRACE[=RC]...
+#       every TRACE through `lmsim replay` with MAKE_ELF and with OUT/local's
+#       ELF (recorded .log traces with --expect-match): exit status, report,
+#       per-tick decisions (--out CSV) and everything the firmware printed
+#       (--serial-log) must be identical; with =RC the sketch's run must also
+#       exit RC (0: it matches the recording, 1: a tampered trace is caught).
 #
 # Exit 77 (ctest: skipped) when arduino-builder is not installed; make test
 # installs it first (toolchain/install-deps.sh), so that means it could not.
@@ -30,6 +36,8 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 # The interrupt handlers an ELF defines (strong __vector_N symbols).
 vectors() { avr-nm "$1" | awk '$2 == "T" && $3 ~ /^__vector_[0-9]+$/ { print $3 }' | sort -V | paste -sd' '; }
+flash_bytes() { avr-size "$1" | awk 'NR == 2 { print $1 + $2 }'; }
+ide_report() { grep -E '^(Sketch uses|Global variables use|Sketch too big)' "$1/verify.log"; }
 
 case $mode in
 compile)
@@ -38,52 +46,77 @@ compile)
   [ -f "$sketch/LineMaster.ino" ] || fail "$sketch/LineMaster.ino missing (make avr writes it)"
   [ -f "$make_elf" ] || fail "$make_elf missing (make avr)"
   rm -rf "$out"
-  "$src/arduino/verify.sh" "$sketch" "$out"
-  elf=$out/LineMaster.ino.elf
-  if [ ! -f "$elf" ]; then
-    grep -E 'error|undefined|multiple definition' "$out/verify.log" | head -40
-    fail "the sketch did not compile (log: $out/verify.log)"
-  fi
-  echo "make build:   $(avr-size -A "$make_elf" | awk '/^\.(text|data)/ { f += $2 } /^\.(data|bss|noinit)/ { r += $2 } END { print f " B flash, " r " B static RAM" }')"
-  # Symbols only the Arduino core defines: main.cpp (setup/loop callers),
-  # wiring.c (init, millis and its Timer0 overflow counter), HardwareSerial.
-  core=$(avr-nm -C "$elf" | awk '{ print $NF }' |
-         grep -E '^(setup|loop|init|initVariant|serialEventRun|timer0_millis|timer0_overflow_count|millis|micros|delay|Serial)$|HardwareSerial')
-  [ -z "$core" ] || fail "the Arduino core is linked into the sketch: $(echo $core)"
-  a=$(vectors "$make_elf") b=$(vectors "$elf")
-  echo "interrupts:   $b"
-  [ "$a" = "$b" ] || fail "interrupt vectors differ: make build [$a], sketch [$b]"
+  echo "make build:   $(flash_bytes "$make_elf") B flash (text + data)"
+  for build in stock local; do
+    local_file=
+    [ $build = local ] && local_file=$src/arduino/platform.local.txt
+    echo "--- IDE build '$build'${local_file:+ (with arduino/platform.local.txt)}:"
+    "$src/arduino/verify.sh" "$sketch" "$out/$build" atmega328 $local_file
+    elf=$out/$build/LineMaster.ino.elf
+    if [ ! -f "$elf" ]; then
+      grep -E 'error:|undefined reference|multiple definition' "$out/$build/verify.log" | head -40
+      fail "the sketch did not compile ($build; log: $out/$build/verify.log)"
+    fi
+    # Symbols only the Arduino core defines: main.cpp (setup/loop callers),
+    # wiring.c (init, millis and its Timer0 overflow counter), HardwareSerial.
+    core=$(avr-nm -C "$elf" | awk '{ print $NF }' |
+           grep -E '^(setup|loop|init|initVariant|serialEventRun|timer0_millis|timer0_overflow_count|millis|micros|delay|Serial)$|HardwareSerial')
+    [ -z "$core" ] || fail "the Arduino core is linked into the sketch ($build): $(echo $core)"
+    a=$(vectors "$make_elf") b=$(vectors "$elf")
+    [ "$a" = "$b" ] || fail "interrupt vectors differ: make build [$a], sketch $build [$b]"
+    echo "interrupts:   $b"
+  done
+  grep -E '"?[^ ]*avr-gcc"? .*-o "?[^ ]*LineMaster\.ino\.elf' "$out/local/verify.log" | grep -q -- '-mcall-prologues' ||
+    fail "the local build's link line has no -mcall-prologues: platform.local.txt was not read"
   ;;
 fits)
   out=$1
   skip_without_builder
-  [ -f "$out/verify.log" ] || fail "$out/verify.log missing (the test arduino_sketch_compiles writes it)"
-  grep -E '^(Sketch uses|Global variables use)' "$out/verify.log"
-  if grep -q '^Sketch too big' "$out/verify.log"; then
-    used=$(sed -nE 's/^Sketch uses ([0-9]+) bytes.*Maximum is ([0-9]+) bytes.*/\1 - \2/p' "$out/verify.log")
-    fail "the IDE refuses the sketch: $(( used )) B over the Nano's maximum; Verify and Upload stop here"
-  fi
+  for build in stock local; do
+    [ -f "$out/$build/verify.log" ] || fail "$out/$build/verify.log missing (the test arduino_sketch_compiles writes it)"
+  done
+  echo "--- the IDE as installed:"
+  ide_report "$out/stock"
+  grep -q '^Sketch too big' "$out/stock/verify.log" &&
+    echo "NOTE: with the IDE's own flags the sketch is too big; docs/arduino.md has users add arduino/platform.local.txt"
+  echo "--- with arduino/platform.local.txt:"
+  ide_report "$out/local"
+  log=$out/local/verify.log
+  used=$(sed -nE 's/^Sketch uses ([0-9]+) bytes.*Maximum is ([0-9]+) bytes.*/\1 \2/p' "$log")
+  ram=$(sed -nE 's/^Global variables use ([0-9]+) bytes.*Maximum is ([0-9]+) bytes.*/\1 \2/p' "$log")
+  [ -n "$used" ] && [ -n "$ram" ] || fail "no size report in $log"
+  set -- $used $ram
+  [ "$2" -eq 30720 ] || fail "the IDE's Nano maximum is $2 B, expected 30720 (boards.txt changed?)"
+  grep -q '^Sketch too big' "$log" && fail "the IDE refuses the sketch: $1 B, $(( $1 - $2 )) B over the Nano's $2 B"
+  [ "$1" -le "$2" ] || fail "flash $1 B over the maximum $2 B"
+  [ "$3" -le "$4" ] || fail "static RAM $3 B over the maximum $4 B"
+  echo "fits: $1 of $2 B flash ($(( $2 - $1 )) B free), $3 of $4 B static RAM"
   ;;
 replay)
   out=$1 lmsim=$2 make_elf=$3
   shift 3
   skip_without_builder
-  elf=$out/LineMaster.ino.elf
+  elf=$out/local/LineMaster.ino.elf
   [ -f "$elf" ] || fail "$elf missing (the test arduino_sketch_compiles writes it)"
   [ -x "$lmsim" ] || fail "$lmsim missing (make host)"
   dir=$out/replay
   rm -rf "$dir" && mkdir -p "$dir"
   bad=0
-  for trace in "$@"; do
+  for arg in "$@"; do
+    trace=${arg%=*} want=
+    [ "$trace" != "$arg" ] && want=${arg##*=}
     t=$(basename "$trace")
+    opts=()
+    case $t in *.log) opts=(--expect-match) ;; esac
     for side in make sketch; do
       e=$make_elf
       [ $side = sketch ] && e=$elf
-      ASAN_OPTIONS=detect_leaks=0 "$lmsim" replay "$trace" --elf "$e" --out "$dir/$t.$side.csv" \
+      ASAN_OPTIONS=detect_leaks=0 "$lmsim" replay "$trace" "${opts[@]}" --elf "$e" --out "$dir/$t.$side.csv" \
         --serial-log "$dir/$t.$side.serial" >"$dir/$t.$side.stdout" 2>"$dir/$t.$side.stderr"
       echo $? >"$dir/$t.$side.rc"
     done
     ticks=$(($(wc -l <"$dir/$t.make.csv") - 1))
+    rc=$(cat "$dir/$t.sketch.rc")
     same=yes
     for k in rc stdout csv serial; do
       if ! cmp -s "$dir/$t.make.$k" "$dir/$t.sketch.$k"; then
@@ -92,10 +125,17 @@ replay)
         diff "$dir/$t.make.$k" "$dir/$t.sketch.$k" | head -10
       fi
     done
-    echo "$t: $ticks ticks, exit $(cat "$dir/$t.make.rc"), same decisions and output: $same"
+    [ "$ticks" -gt 0 ] || { same=no; echo "--- $t: no ticks (stderr: $(head -3 "$dir/$t.sketch.stderr"))"; }
+    verdict=
+    if [ -n "$want" ] && [ "$rc" != "$want" ]; then
+      same=no
+      verdict=", expected exit $want"
+      head -5 "$dir/$t.sketch.stdout"
+    fi
+    echo "$t: ${opts[*]:+${opts[*]}, }$ticks ticks, exit $rc$verdict, same decisions and output as the make build: $same"
     [ $same = yes ] || bad=$((bad + 1))
   done
-  [ $bad -eq 0 ] || fail "$bad of $# traces differ between the make build and the sketch (files in $dir)"
+  [ $bad -eq 0 ] || fail "$bad of $# traces differ (files in $dir)"
   ;;
 *)
   echo "sketch_test.sh: unknown mode '$mode'" >&2
