@@ -107,6 +107,8 @@ static_assert(sizeof(Robot) == 12, "Robot has no padding");
 // written as C++11 constexpr functions (one return, every field in struct
 // order, -Wmissing-field-initializers catches a missing one) because the
 // Arduino IDE compiles the sketch with -std=gnu++11 (docs/arduino.md).
+// On the AVR a Config made from one at run time (not LM_FLASH) is copied from
+// a 68-byte .data image, i.e. SRAM (core_vectors.elf has three: 204 B).
 
 // Set only for the test firmware linemaster_variant.elf (firmware/CMakeLists.txt),
 // which checks that lmsim reports the defaults of the ELF it runs.
