@@ -20,8 +20,13 @@
 #       per-tick decisions (--out CSV) and everything the firmware printed
 #       (--serial-log) must be identical; with =RC the sketch's run must also
 #       exit RC (0: it matches the recording, 1: a tampered trace is caught).
+#   upload OUT LMSIM OPTIBOOT_HEX
+#       OUT/local's hex uploaded by the IDE's avrdude command (the core's
+#       upload pattern, protocol and speed for the Nano) into `lmsim board`
+#       running Optiboot; the firmware must boot and answer `status` sent
+#       with CRLF, as the Serial Monitor's "Both NL & CR" sends it.
 #
-# Exit 77 (ctest: skipped) when arduino-builder is not installed; make test
+# Exit 77 (ctest: skipped) when arduino-builder (or, for upload, avrdude) is not installed; make test
 # installs it first (toolchain/install-deps.sh), so that means it could not.
 set -u
 mode=$1
@@ -136,6 +141,54 @@ replay)
     [ $same = yes ] || bad=$((bad + 1))
   done
   [ $bad -eq 0 ] || fail "$bad of $# traces differ (files in $dir)"
+  ;;
+upload)
+  # The IDE's Upload (tools.avrdude.upload.pattern of the installed core with
+  # the Nano's upload.protocol and upload.speed) into a simulated Nano running
+  # Optiboot (lmsim board, docs/flashing.md), then the Serial Monitor's "Both
+  # NL & CR": `status` sent with CRLF after the boot lines must get `OK state=`.
+  out=$1 lmsim=$2 boot=$3
+  skip_without_builder
+  command -v avrdude >/dev/null 2>&1 || { echo "SKIP: avrdude is not installed"; exit 77; }
+  hex=$out/local/LineMaster.ino.hex
+  for f in "$hex" "$lmsim" "$boot"; do [ -e "$f" ] || fail "$f missing (arduino_sketch_compiles, make avr host)"; done
+  boards=/usr/share/arduino/hardware/arduino/avr
+  pattern=$(sed -n 's/^tools\.avrdude\.upload\.pattern=//p' "$boards/platform.txt")
+  protocol=$(sed -n 's/^nano\.upload\.protocol=//p' "$boards/boards.txt")
+  speed=$(sed -n 's/^nano\.menu\.cpu\.atmega328\.upload\.speed=//p' "$boards/boards.txt")
+  [ -n "$pattern" ] && [ "$protocol" = arduino ] && [ "$speed" = 115200 ] ||
+    fail "unexpected upload settings in $boards: protocol '$protocol', speed '$speed', pattern '$pattern'"
+  tmp=$(mktemp -d)
+  port=$tmp/nano board_pid=
+  trap 'exec 3>&- 2>/dev/null; [ -n "$board_pid" ] && kill "$board_pid" 2>/dev/null && wait "$board_pid" 2>/dev/null; rm -rf "$tmp"' EXIT
+  "$lmsim" board --bootloader "$boot" --link "$port" --exit-after-s 300 >"$tmp/board.out" 2>"$tmp/board.err" &
+  board_pid=$!
+  for _ in $(seq 100); do [ -L "$port" ] && break; sleep 0.1; done
+  [ -L "$port" ] || fail "lmsim board made no link at $port: $(cat "$tmp/board.err")"
+  # The pattern with the IDE's values (upload.verbose empty, upload.verify empty: it verifies).
+  cmd=$(printf '%s' "$pattern" | sed -e 's|{cmd.path}|/usr/bin/avrdude|' -e 's|{config.path}|/etc/avrdude.conf|' \
+        -e 's|{upload.verbose}||' -e 's|{upload.verify}||' -e 's|{build.mcu}|atmega328p|' \
+        -e "s|{upload.protocol}|$protocol|" -e "s|{serial.port}|$port|" -e "s|{upload.speed}|$speed|" \
+        -e "s|{build.path}/{build.project_name}.hex|$hex|")
+  echo "upload: $cmd"
+  eval "timeout 120 $cmd" >"$tmp/upload.log" 2>&1
+  rc=$?
+  grep -E 'bytes of flash (written|verified)' "$tmp/upload.log"
+  [ $rc -eq 0 ] || { cat "$tmp/upload.log"; fail "the IDE's upload command exited $rc"; }
+  grep -q 'bytes of flash verified' "$tmp/upload.log" || { cat "$tmp/upload.log"; fail "avrdude did not verify"; }
+  exec 3<>"$port" || fail "cannot open $port"
+  booted=
+  while IFS= read -r -t 10 line <&3; do
+    case $line in "# eeprom"*) booted=1; break ;; esac
+  done
+  [ -n "$booted" ] || fail "no boot lines within 10 s of opening the port"
+  printf 'status\r\n' >&3
+  reply=
+  while IFS= read -r -t 5 line <&3; do
+    case $line in OK* | ERR*) reply=${line%$'\r'}; break ;; esac
+  done
+  case $reply in "OK state="*) echo "Serial Monitor (Both NL & CR): status -> $reply" ;;
+                 *) fail "'status' got '$reply'" ;; esac
   ;;
 *)
   echo "sketch_test.sh: unknown mode '$mode'" >&2
