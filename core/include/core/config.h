@@ -189,7 +189,7 @@ constexpr Config tuned_config() {
       90,                    // avoid_return_deg          paper: 0; turn back parallel to the line...
       450,                   // avoid_pass_mm             paper: 0; ...and drive past the box, then curl back
       5000,                  // recover_ms
-      300,                   // recover_start_radius_mm   paper: 50; tight enough to come back from a leg that drifted away (docs/configurations.md)
+      300,                   // recover_start_radius_mm   paper: 50; comes back from a leg that drifted away
       1200,                  // recover_radius_mm         paper: 300
       20000,                 // search_timeout_ms         paper: 0; stop instead of spinning forever
       5,                     // samples_per_tick          paper: 1; 5-sample median in the tick, no filter lag
