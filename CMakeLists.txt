@@ -23,6 +23,16 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_library(lm_warnings INTERFACE)
 target_compile_options(lm_warnings INTERFACE -Wall -Wextra -Werror)
 
+# The fuzz tree (clang, libFuzzer): only the harnesses and what they link.
+# The host tree builds it in build/host/fuzz (tests/fuzz/host.cmake).
+option(LM_FUZZ "Build only the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
+if(LM_FUZZ)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  add_subdirectory(contract)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 if(LM_AVR)
   include(toolchain/avr-firmware.cmake)
 else()

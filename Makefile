@@ -9,8 +9,9 @@ BAUD  ?= 115200
 HEX   ?= build/avr/bin/linemaster.hex
 LMSIM := build/host/bin/lmsim
 SIM_ARGS ?= --track paper --out out/
+FUZZ_SECONDS ?= 60
 
-.PHONY: all deps avr host test sim flash clean
+.PHONY: all deps avr host test sim fuzz flash clean
 
 all: avr host
 
@@ -30,6 +31,10 @@ test: avr host
 
 sim: avr host
 	$(LMSIM) run $(SIM_ARGS)
+
+# Every libFuzzer harness (tests/fuzz) for FUZZ_SECONDS each; `make test` runs them briefly.
+fuzz: host
+	tests/fuzz/run.sh build/host/fuzz $(FUZZ_SECONDS)
 
 # Flash a real Nano (Optiboot, 115200) or an old-bootloader clone with BAUD=57600.
 flash: avr

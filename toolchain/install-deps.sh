@@ -9,7 +9,8 @@ simavr libsimavr-dev libelf-dev
 googletest libgtest-dev
 libcli11-dev nlohmann-json3-dev
 python3 python3-matplotlib
-arduino-core-avr"
+arduino-core-avr
+clang-14 libclang-rt-14-dev"
 
 missing=""
 for p in $PACKAGES; do

@@ -1,5 +1,7 @@
 #include "sim/board.h"
 
+#include <algorithm>
+
 #include "contract/pins.h"
 #include "sim/error.h"
 
@@ -67,6 +69,8 @@ void Board::hold_button_level(avr_irq_t* /*irq*/, uint32_t value, void* self) {
 }
 
 void Board::on_line(const SerialLine& l) {
+  if (l.text.rfind("# LineMaster", 0) == 0) banner_resets_ = -1;  // booting (again): wait for the rest
+  if (l.text.rfind("# eeprom:", 0) == 0) banner_resets_ = mcu.resets();
   if (is_telemetry_header(l.text)) {
     std::string missing;
     header_error_.clear();
@@ -104,11 +108,16 @@ bool Board::wait_for(const std::string& prefix, double timeout_ms, size_t from, 
 }
 
 void Board::boot(double timeout_ms) {
-  if (!wait_for("# eeprom:", timeout_ms))
-    throw SimError("the firmware printed no boot message within " + std::to_string(int(timeout_ms)) + " ms");
+  const uint64_t end = mcu.cycle() + Mcu::us_to_cycles(static_cast<uint64_t>(timeout_ms * 1000));
+  while (!booted()) {
+    if (mcu.cycle() >= end || mcu.crashed())
+      throw SimError("the firmware printed no boot message within " + std::to_string(int(timeout_ms)) + " ms");
+    mcu.run_until(std::min(end, mcu.cycle() + Mcu::us_to_cycles(1000)));
+  }
 }
 
 std::string Board::command(const std::string& line, double timeout_ms) {
+  if (!booted()) boot();
   const size_t from = uart.lines().size();
   uart.send(line);
   std::string reply;
@@ -119,6 +128,7 @@ std::string Board::command(const std::string& line, double timeout_ms) {
 }
 
 void Board::start_streaming() {
+  if (!booted()) boot();
   const size_t from = uart.lines().size();
   uart.send("stream on");
   if (!wait_for_line(is_telemetry_header, 2000, from, nullptr))

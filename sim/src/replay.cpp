@@ -8,6 +8,7 @@
 #include "sim/board.h"
 #include "sim/error.h"
 #include "sim/parts/ir_sensors.h"
+#include "sim/trace_plan.h"
 #include "sim/vcd.h"
 
 namespace lmsim {
@@ -113,15 +114,18 @@ ReplayResult replay_waveform(const Waveform& w, const ReplayOptions& opt) {
 
 TraceReplay replay_trace(const TelemetryLog& log, const std::string& name, const ReplayOptions& opt) {
   TraceReplay tr;
-  if (log.rows.empty()) throw SimError(name + ": the trace has a header but no telemetry rows");
-  const uint32_t period = log.params.count("tick_ms") ? static_cast<uint32_t>(std::stoul(log.params.at("tick_ms"))) : 50;
-  const bool burst = !log.params.count("samples") || log.params.at("samples") != "1";
+  const TracePlan plan = plan_trace(log, name);  // throws on what cannot be replayed, before the simulator starts
+  tr.warnings = plan.warnings;
+  tr.gaps = plan.gaps;
+  tr.dropped = plan.dropped;
+  const uint32_t period = plan.tick_ms;
+  const bool burst = plan.burst;
 
-  // Recorded row k is fed to simulated tick j_k = (R_k - R_0) / P + 2 after the
+  // Recorded row k is fed to simulated tick j_k = tick_of[k] + 2 after the
   // first observed tick F0 (tick F0 + P pings for row 0, F0 + 2P samples it).
   double f0_ms = 0;
-  std::vector<uint32_t> tick_of(log.rows.size());
-  for (size_t k = 0; k < log.rows.size(); ++k) tick_of[k] = (log.rows[k].t_ms - log.rows[0].t_ms) / period + 2;
+  std::vector<uint32_t> tick_of(plan.tick_of);
+  for (uint32_t& t : tick_of) t += 2;
   bool armed = false;
   uint64_t ping_tick = UINT64_MAX;  // for counting pings within one tick interval
   int ping_index = 0;
@@ -137,9 +141,11 @@ TraceReplay replay_trace(const TelemetryLog& log, const std::string& name, const
       ping_tick = j;
       ping_index = 0;
     }
-    // Its echo is reported by the row sampled at tick j + 1.
-    while (echo_row + 1 < log.rows.size() && tick_of[echo_row] < j + 1) ++echo_row;
-    if (tick_of[echo_row] != j + 1) return r;
+    // Its echo is reported by the row sampled at tick j + 1; in a gap (rows the
+    // firmware dropped), the row before the gap's pings are repeated.
+    while (echo_row + 1 < log.rows.size() && tick_of[echo_row + 1] <= j + 1) ++echo_row;
+    if (tick_of[echo_row] > j + 1) return r;  // before the first row
+    if (tick_of[echo_row] != j + 1 && echo_row + 1 == log.rows.size()) return r;  // after the last
     const auto& echoes = log.rows[echo_row].echoes;
     if (ping_index >= static_cast<int>(echoes.size())) {
       r.kind = Hcsr04::Response::Kind::NeverAnswers;
@@ -168,12 +174,21 @@ TraceReplay replay_trace(const TelemetryLog& log, const std::string& name, const
   b.boot();
 
   for (const std::string& key : log.param_order) {
-    const std::string reply = b.command("set " + key + " " + log.params.at(key));
-    if (reply.rfind("OK", 0) != 0) tr.warnings.push_back("parameter " + key + "=" + log.params.at(key) + ": " + reply);
+    const std::string& value = log.params.at(key);
+    const std::string reply = b.command("set " + key + " " + value);
+    if (reply.rfind("OK", 0) == 0) continue;
+    // The schedule rests on these two: a firmware that refuses them cannot replay the log.
+    if (key == "tick_ms" || key == "samples")
+      throw file_error(name, log.param_lines.at(key), 0, "# " + key + "=" + value + ": the firmware refuses it: " + reply);
+    tr.warnings.push_back("line " + std::to_string(log.param_lines.at(key)) + ": parameter " + key + "=" + value +
+                          ": " + reply);
   }
   b.start_streaming();
   const size_t first = b.telemetry().size();
-  while (b.telemetry().size() == first) b.run_ms(1);
+  for (double waited_ms = 0; b.telemetry().size() == first; waited_ms += 1) {
+    if (waited_ms > 2.0 * period + 1000) throw SimError(name + ": the firmware streamed no telemetry row to replay against");
+    b.run_ms(1);
+  }
   f0_ms = b.telemetry()[first].row.t_ms;
   armed = true;
 

@@ -179,10 +179,24 @@ bool parse_telemetry_row(const std::string& line_in, TelemetryRow* row, std::str
   return true;
 }
 
+bool strip_monitor_timestamp(std::string* line) {
+  static const char kShape[] = "00:00:00.000 -> ";  // 0: a digit
+  const size_t n = sizeof kShape - 1;
+  if (line->size() < n) return false;
+  for (size_t i = 0; i < n; ++i) {
+    const char c = (*line)[i];
+    if (kShape[i] == '0' ? (c < '0' || c > '9') : c != kShape[i]) return false;
+  }
+  line->erase(0, n);
+  return true;
+}
+
 bool looks_like_telemetry_log(const std::string& text) {
   std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
+  for (std::string line; std::getline(in, line);) {
+    strip_monitor_timestamp(&line);
     if (is_telemetry_header(line)) return true;
+  }
   return false;
 }
 
@@ -195,12 +209,16 @@ TelemetryLog parse_telemetry_log(const std::string& text, const std::string& nam
   for (std::string line; std::getline(in, line);) {
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    const bool stamped = strip_monitor_timestamp(&line);
+    const int shift = stamped ? 16 : 0;  // columns count from the line as written
+    log.timestamped = log.timestamped || stamped;
     if (line.rfind("# ", 0) == 0) {
       const size_t eq = line.find('=');
       const std::string key = eq == std::string::npos ? "" : line.substr(2, eq - 2);
       if (!key.empty() && key.find(' ') == std::string::npos) {
         if (!log.params.count(key)) log.param_order.push_back(key);
         log.params[key] = line.substr(eq + 1);
+        log.param_lines[key] = n;
       }
       continue;
     }
@@ -209,6 +227,7 @@ TelemetryLog parse_telemetry_log(const std::string& text, const std::string& nam
       if (!TelemetryLayout::from_header(line, &layout, &missing))
         throw file_error(name, n, 0, "the telemetry header lacks the column '" + missing + "'");
       header = true;
+      log.header_line = n;
       continue;
     }
     if (header && line.rfind("OK ", 0) == 0) {  // "OK name=value": a parameter's value at this point
@@ -222,9 +241,9 @@ TelemetryLog parse_telemetry_log(const std::string& text, const std::string& nam
     TelemetryRow row;
     std::string why;
     int col = 0;
-    if (!parse_telemetry_row(line, &row, &why, &col, layout)) throw file_error(name, n, col, why);
+    if (!parse_telemetry_row(line, &row, &why, &col, layout)) throw file_error(name, n, col + shift, why);
     if (!log.rows.empty() && row.t_ms < log.rows.back().t_ms)
-      throw file_error(name, n, 1, "time goes backwards (" + std::to_string(row.t_ms) + " ms after " +
+      throw file_error(name, n, 1 + shift, "time goes backwards (" + std::to_string(row.t_ms) + " ms after " +
                                        std::to_string(log.rows.back().t_ms) + " ms)");
     log.rows.push_back(row);
     log.row_lines.push_back(n);

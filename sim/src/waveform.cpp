@@ -103,17 +103,17 @@ Waveform parse_waveform(const std::string& text, const std::string& name) {
     if (f.size() > n_cols) throw file_error(name, n, at[n_cols], "more fields than the header has columns");
     WaveformRow r;
     r.line = n;
-    auto number = [&](const char* column, double lo, double hi) {
+    auto number = [&](const char* column, double lo, double hi, const char* why = "") {
       const size_t i = col[column];
       double v;
       const std::string s = trim(f[i]);
       if (!to_double(s, &v)) throw file_error(name, n, at[i], std::string(column) + " '" + s + "' is not a number");
       if (v < lo || v > hi)
-        throw file_error(name, n, at[i], std::string(column) + " " + s + " is outside " + std::to_string(int(lo)) +
-                                             ".." + std::to_string(int(hi)));
+        throw file_error(name, n, at[i], std::string(column) + " " + s + " is outside " + std::to_string(long(lo)) +
+                                             ".." + std::to_string(long(hi)) + why);
       return v;
     };
-    r.t_ms = number("t_ms", 0, 1e9);
+    r.t_ms = number("t_ms", 0, kMaxReplayMs, " (a replay covers at most 1 h)");
     r.ir_left_mv = number("ir_left_mv", 0, 5000);
     r.ir_right_mv = number("ir_right_mv", 0, 5000);
     const size_t di = col["distance_cm"];

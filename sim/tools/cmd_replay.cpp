@@ -60,9 +60,17 @@ int run(const ReplayArgs& a) {
   const TraceReplay tr = replay_trace(log, a.file, opt);
   write_outputs(a, tr.result, false);
   for (const auto& w : tr.warnings) std::cerr << "lmsim replay: warning: " << w << "\n";
+  const size_t shown_gaps = 10;
+  for (size_t i = 0; i < tr.gaps.size() && i < shown_gaps; ++i)
+    std::cerr << "lmsim replay: line " << tr.gaps[i].line << ": " << tr.gaps[i].ticks
+              << (tr.gaps[i].ticks == 1 ? " row" : " rows")
+              << " missing before it (dropped by the firmware, see `drops` in `status`); not compared\n";
+  if (tr.gaps.size() > shown_gaps) std::cerr << "lmsim replay: ... " << tr.gaps.size() - shown_gaps << " more gaps\n";
   const size_t differ = tr.compared - tr.matching;
   std::cout << "replay " << a.file << ": " << tr.compared << " ticks compared, " << tr.matching << " match, " << differ
-            << " differ\n";
+            << " differ";
+  if (tr.dropped > 0) std::cout << "; " << tr.dropped << (tr.dropped == 1 ? " row" : " rows") << " missing from the recording";
+  std::cout << "\n";
   if (!tr.divergences.empty()) {
     std::cout << std::left << std::setw(7) << "line" << std::setw(10) << "t_ms" << std::setw(9) << "field"
               << std::setw(12) << "recorded" << "simulated\n";

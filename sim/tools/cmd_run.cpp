@@ -36,6 +36,7 @@ int run(RunArgs& a) {
         }
       };
   }
+  if (!a.out.empty()) prepare_out_dir(a.out);
   a.opt.keep_trace = !a.out.empty();
   const twin::TwinResult r = twin::run_twin(a.opt);
   if (tty && a.opt.on_progress) std::fprintf(stderr, "\r%60s\r", "");

@@ -1,10 +1,16 @@
 // lmsim tune: the paper's Ziegler-Nichols Type 2 procedure on the twin.
 #include <unistd.h>
 
+#include <fstream>
+#include <iostream>
+
 #include "commands.h"
+#include "sim/error.h"
+#include "sim/experiment/report_md.h"
 #include "sim/experiment/output.h"
 #include "sim/experiment/process_pool.h"
 #include "sim/experiment/session.h"
+#include "sim/twin/report.h"
 
 namespace lmsim::cli {
 namespace {
@@ -14,6 +20,20 @@ struct TuneArgs {
   std::string out;
   bool json = false;
 };
+
+// Everything inside DIR, the report too (DIR/report.md, its figures beside it).
+void write_inside(const std::string& dir, const experiment::ExperimentResults& r, bool json) {
+  {
+    std::ofstream f(dir + "/results.json");
+    if (!f) throw SimError(dir + "/results.json: cannot write");
+    f << experiment::results_to_json(r).dump(1) << "\n";
+  }
+  const bool drawn = twin::run_plot_script("plot_results.py", "'" + dir + "'");
+  std::ofstream f(dir + "/report.md");
+  if (!f) throw SimError(dir + "/report.md: cannot write");
+  f << experiment::results_markdown(r, ".", drawn);
+  if (!json) std::cout << "  wrote " << dir << "/results.json, " << dir << "/report.md and the figures in " << dir << "/\n";
+}
 
 }  // namespace
 
@@ -33,12 +53,16 @@ Command add_tune(CLI::App& app) {
   sub->add_flag("--quick", a->o.quick, "a coarse grid, one robot per Kp");
   sub->add_flag("--json", a->json, "print the results as one JSON object");
   sub->add_flag("--quiet", a->o.quiet, "no progress line");
-  sub->add_option("--out", a->out, "write DIR/results.json and the figures into DIR, the report to DIR.md");
+  sub->add_option("--out", a->out, "write DIR/results.json, DIR/report.md and the figures into DIR");
   add_elf_option(sub, &a->o.elf);
   return Command{sub, [a] {
+                   if (!a->out.empty()) prepare_out_dir(a->out);
                    a->o.tty = isatty(STDERR_FILENO);
                    a->o.command_line = experiment::own_command_line();
-                   return experiment::finish_session(experiment::run_session(a->o), a->out, a->json);
+                   const experiment::ExperimentResults r = experiment::run_session(a->o);
+                   const int rc = experiment::finish_session(r, "", a->json);
+                   if (!a->out.empty()) write_inside(a->out, r, a->json);
+                   return rc;
                  }};
 }
 

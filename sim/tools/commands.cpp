@@ -2,8 +2,14 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <climits>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include "sim/error.h"
 
 namespace lmsim::cli {
 
@@ -24,6 +30,18 @@ std::string default_elf() {
 void add_elf_option(CLI::App* sub, std::string* elf) {
   *elf = default_elf();
   sub->add_option("--elf", *elf, "firmware ELF to run (default: the AVR build's, or $LMSIM_ELF)");
+}
+
+void prepare_out_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw SimError(dir + ": cannot create the output folder (" + ec.message() + ")");
+  if (!std::filesystem::is_directory(dir)) throw SimError(dir + ": not a folder; --out needs one");
+  const std::string probe = dir + "/.lmsim-write-test";
+  std::FILE* f = std::fopen(probe.c_str(), "w");
+  if (!f) throw SimError(dir + ": cannot write in the output folder (" + std::strerror(errno) + ")");
+  std::fclose(f);
+  std::remove(probe.c_str());
 }
 
 std::vector<Command> all_commands(CLI::App& app) {

@@ -27,4 +27,9 @@ Command add_tune(CLI::App& app);        // cmd_tune.cpp
 
 std::vector<Command> all_commands(CLI::App& app);
 
+// --out DIR, checked before any simulation: creates the folder (and its
+// parents) and makes sure a file can be written there; throws SimError naming
+// it otherwise, so a bad --out fails at once, not after a minute of work.
+void prepare_out_dir(const std::string& dir);
+
 }  // namespace lmsim::cli

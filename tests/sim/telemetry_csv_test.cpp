@@ -92,6 +92,40 @@ TEST(TelemetryCsv, LogWithParamsRepliesAndNoise) {
   EXPECT_FALSE(lmsim::looks_like_telemetry_log("t_ms,ir_left_mv,ir_right_mv,distance_cm\n"));
 }
 
+// issue 15: what the Arduino IDE's Serial Monitor saves with "Show timestamp" on.
+TEST(TelemetryCsv, SerialMonitorTimestampsAreDropped) {
+  const std::string text =
+      "10:15:02.114 -> # LineMaster 0.2.0 reset=PORF\r\n"
+      "10:15:03.001 -> OK stream on\r\n"
+      "10:15:03.002 -> # tick_ms=50\r\n"
+      "10:15:03.050 -> t_ms,raw_l,raw_r,filt_l,filt_r,echo_us,dist_mm,state,seen,err,u,pwm_l,pwm_r,dir\r\n"
+      "10:15:03.100 -> 601,143,143,143,143,5828,1000,FOLLOW,0,0,0,150,150,FF\r\n"
+      "10:15:03.150 -> OK kp=120.000\r\n"
+      "10:15:03.151 -> 651,143,143,143,143,5828,1000,FOLLOW,0,0,0,100,100,FF\r\n";
+  EXPECT_TRUE(lmsim::looks_like_telemetry_log(text));
+  const lmsim::TelemetryLog log = lmsim::parse_telemetry_log(text, "ide.txt");
+  EXPECT_TRUE(log.timestamped);
+  EXPECT_EQ(log.params.at("tick_ms"), "50");
+  EXPECT_EQ(log.param_lines.at("tick_ms"), 3);
+  EXPECT_EQ(log.header_line, 4);
+  ASSERT_EQ(log.rows.size(), 2u);
+  EXPECT_EQ(log.rows[1].pwm_l, 100);
+  ASSERT_EQ(log.changes.size(), 1u);
+  EXPECT_EQ(log.changes[0].name, "kp");
+  // Columns in messages count from the line as the file has it.
+  try {
+    lmsim::parse_telemetry_log(text + "10:15:03.200 -> 701,2000,143,143,143,-,none,FOLLOW,0,0,0,0,0,CC\n", "ide.txt");
+    ADD_FAILURE() << "no error";
+  } catch (const lmsim::SimError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("ide.txt:8:21: '2000' is not an ADC count", 0), 0u) << e.what();
+  }
+  std::string line = "1:02:03.004 -> x";  // not the Serial Monitor's shape: kept
+  EXPECT_FALSE(lmsim::strip_monitor_timestamp(&line));
+  line = "01:02:03.004 -> x";
+  EXPECT_TRUE(lmsim::strip_monitor_timestamp(&line));
+  EXPECT_EQ(line, "x");
+}
+
 TEST(TelemetryCsv, LogErrors) {
   auto err = [](const std::string& text) {
     try {

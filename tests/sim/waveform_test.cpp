@@ -65,11 +65,18 @@ TEST(Waveform, ErrorsNameFileLineAndColumn) {
       {"# only comments\n", "w.csv:1: no header line"},
       {"t_ms,ir_left_mv,ir_right_mv,distance_cm\n", "w.csv:1: no data rows"},
       {"t_ms,ir_left_mv,ir_right_mv,distance_cm\nnan,1,1,none\n", "w.csv:2:1: t_ms 'nan' is not a number"},
+      // issue 14: a row at t_ms=1e9 ran for minutes with memory growing
+      {"t_ms,ir_left_mv,ir_right_mv,distance_cm\n0,1,1,none\n1e9,1,1,none\n",
+       "w.csv:3:1: t_ms 1e9 is outside 0..3600000 (a replay covers at most 1 h)"},
   };
   for (const auto& c : cases) {
     const std::string e = error_of(c.text);
     EXPECT_NE(e.find(c.message), std::string::npos) << "got: " << e << "\nwanted: " << c.message;
   }
+}
+
+TEST(Waveform, TheLastRowMayBeAnHourIn) {
+  EXPECT_EQ(error_of("t_ms,ir_left_mv,ir_right_mv,distance_cm\n0,1,1,none\n3600000,1,1,none\n"), "");
 }
 
 TEST(Waveform, SplitCsvQuotes) {

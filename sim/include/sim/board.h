@@ -52,8 +52,13 @@ class Board {
   Board& operator=(const Board&) = delete;
 
   void run_ms(double ms) { mcu.run_for_us(static_cast<uint64_t>(ms * 1000)); }
-  // Runs until the firmware has printed its boot lines (throws after timeout).
+  // Runs until the firmware has printed its boot lines, "# LineMaster ..."
+  // then "# eeprom: ..." (throws after timeout). Nothing may be written to it
+  // before: on a Nano, Optiboot reads whatever arrives in its first second as
+  // programming commands; command() and start_streaming() wait for the banner
+  // themselves, also after a reset.
   void boot(double timeout_ms = 500);
+  bool booted() const { return banner_resets_ == mcu.resets(); }  // the banner since the last reset
   // Sends a line and runs until a line starting "OK" or "ERR" arrives; returns
   // it (throws SimError on timeout).
   std::string command(const std::string& line, double timeout_ms = 3000);
@@ -95,6 +100,7 @@ class Board {
   std::vector<TimedRow> rows_;
   std::function<void(const TimedRow&)> on_row_;
   bool keep_rows_ = true;
+  int banner_resets_ = -1;  // mcu.resets() when "# eeprom:" last came
 };
 
 }  // namespace lmsim

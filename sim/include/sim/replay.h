@@ -9,9 +9,11 @@
 //   parameters from the log's "# name=value" dump and from "OK name=value"
 //   replies to `set` while streaming, go/stop where the recorded state leaves or
 //   enters IDLE), and compares the firmware's decisions (state, PWM,
-//   direction) with the recorded ones. Commands other than set/go/stop typed
-//   during the recording (e.g. `defaults`) leave no trace in the log and are
-//   not reproduced.
+//   direction) with the recorded ones. The log is checked first (trace_plan.h);
+//   a row the firmware dropped is a gap: its tick gets the inputs of the row
+//   before, is not compared, and the comparison carries on after it. Commands
+//   other than set/go/stop typed during the recording (e.g. `defaults`) leave
+//   no trace in the log and are not reproduced.
 //
 //   lmsim::ReplayOptions opt;
 //   opt.elf = "build/avr/bin/linemaster.elf";
@@ -26,6 +28,7 @@
 
 #include "sim/parts/uart_link.h"
 #include "sim/telemetry_csv.h"
+#include "sim/trace_plan.h"
 #include "sim/waveform.h"
 #include "sim/wheel_command.h"
 
@@ -65,6 +68,8 @@ struct TraceReplay {
   size_t matching = 0;
   std::vector<Divergence> divergences;
   std::vector<std::string> warnings;  // e.g. parameters this firmware does not know
+  std::vector<TraceGap> gaps;         // rows the recording lacks (dropped by the firmware), not compared
+  size_t dropped = 0;                 // rows missing in all
   ReplayResult result;
 };
 

@@ -1,6 +1,7 @@
 // Reads the firmware's telemetry CSV (firmware/telemetry.h): rows as the
 // firmware prints them while streaming, and whole logs as a serial monitor
-// saves them (parameter dump "# name=value", header, rows; other lines ignored).
+// saves them (parameter dump "# name=value", header, rows; other lines ignored;
+// the Arduino IDE Serial Monitor's "HH:MM:SS.mmm -> " timestamps are dropped).
 // The columns are the contract's (contract/telemetry.h), found by name in the
 // header line the firmware printed, so a firmware that orders them otherwise
 // or adds columns is still read; a header without one of them is an error.
@@ -78,9 +79,16 @@ struct TelemetryRow {
 bool parse_telemetry_row(const std::string& line, TelemetryRow* row, std::string* error = nullptr,
                          int* column = nullptr, const TelemetryLayout& layout = TelemetryLayout::contract());
 
+// Removes the Arduino IDE Serial Monitor's timestamp ("12:34:56.789 -> ")
+// from the start of a line; true if there was one.
+bool strip_monitor_timestamp(std::string* line);
+
 struct TelemetryLog {
   std::map<std::string, std::string> params;  // from "# name=value" lines
+  std::map<std::string, int> param_lines;     // the source line of each one's (last) value
   std::vector<std::string> param_order;
+  int header_line = 0;                        // the source line of the (last) header
+  bool timestamped = false;                   // lines carried Serial Monitor timestamps
   std::vector<TelemetryRow> rows;
   std::vector<int> row_lines;                 // source line of each row
   // Parameter changes seen while streaming: the firmware answers `set` (and

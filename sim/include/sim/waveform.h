@@ -22,6 +22,11 @@
 
 namespace lmsim {
 
+// The longest stretch of simulated time a replay covers (waveform rows, or a
+// recorded trace from its first row to its last): one hour, which the
+// simulator runs in about three minutes. Longer inputs are refused up front.
+constexpr double kMaxReplayMs = 3600000;
+
 struct WaveformRow {
   enum class Echo { Distance, None, Silent, Stuck };
   double t_ms = 0;

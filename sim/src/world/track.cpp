@@ -48,6 +48,13 @@ Track Track::from_json_text(const std::string& text, const std::string& source_n
 }
 
 Track Track::from_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw SimError(path + ": a folder, not a track file (built-in tracks: " + [] {
+      std::string list;
+      for (const std::string& n : builtin_track_names()) list += (list.empty() ? "" : ", ") + n;
+      return list;
+    }() + ")");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SimError(path + ": cannot open track file (" + std::strerror(errno) + ")");
   std::ostringstream text;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -27,8 +28,11 @@ std::string with_segments(const std::string& segments, const std::string& extra 
   return "{" + extra + "\"segments\": [" + segments + "]}";
 }
 
-TEST(WorldTrackJson, DefaultsAndIgnoredKeys) {
-  const Track t = Track::from_json_text(with_segments(kOne, R"("comment": "extra keys are fine", )"), "mem");
+TEST(WorldTrackJson, DefaultsAndComments) {
+  const Track t = Track::from_json_text(
+      with_segments(R"({"type": "straight", "length_cm": 100, "note": "comments go anywhere"})",
+                    R"("description": "the shortest track", )"),
+      "mem");
   EXPECT_EQ(t.name(), "track");
   EXPECT_EQ(t.line_width_cm(), 2.0);
   EXPECT_EQ(t.start().x_cm, 0);
@@ -118,6 +122,80 @@ TEST(WorldTrackJson, ErrorMessageTable) {
     const std::string m = message_of(c.text);
     EXPECT_EQ(m.rfind("tracks/x.json: ", 0), 0u) << m;
     for (const std::string& part : c.parts) EXPECT_NE(m.find(part), std::string::npos) << "want: " << part << "\ngot:  " << m;
+  }
+}
+
+// issue 15: unknown keys ran silently on the defaults (`line_widht_cm`,
+// `offset`, `width`); each is refused with its path and the likely key.
+TEST(WorldTrackJson, UnknownKeysAreRefusedWithTheLikelyOne) {
+  struct Case { std::string text, message; };
+  const Case cases[] = {
+      {with_segments(kOne, R"("line_widht_cm": 3, )"),
+       "tracks/x.json: line_widht_cm: unknown key (did you mean line_width_cm?); expected name, line_width_cm, start, "
+       "segments, obstacles (or description, note)"},
+      {with_segments(kOne, R"("width": 3, )"), "tracks/x.json: width: unknown key (did you mean line_width_cm?);"},
+      {with_segments(kOne, R"("obstacles": [{"at_cm": 50, "offset": 3}], )"),
+       "tracks/x.json: obstacles[0].offset: unknown key (did you mean offset_cm?); expected at_cm, offset_cm, width_cm, "
+       "depth_cm (or description, note)"},
+      {with_segments(kOne, R"("obstacles": [{"at_cm": 50, "width": 3}], )"),
+       "tracks/x.json: obstacles[0].width: unknown key (did you mean width_cm?)"},
+      {with_segments(R"({"type": "straight", "length_cm": 100, "radius_cm": 5})"),
+       "tracks/x.json: segments[0].radius_cm: unknown key; expected type, length_cm (or description, note)"},
+      {with_segments(R"({"type": "arc", "radius_cm": 20, "angle": 90})"),
+       "tracks/x.json: segments[0].angle: unknown key (did you mean angle_deg?)"},
+      {with_segments(kOne, R"("start": {"x_cm": 0, "y_cm": 0, "heading_deg": 0, "z_cm": 1}, )"),
+       "tracks/x.json: start.z_cm: unknown key (did you mean x_cm?)"},
+      {R"({"segmens": []})", "tracks/x.json: segmens: unknown key (did you mean segments?)"},
+  };
+  for (const Case& c : cases) EXPECT_EQ(message_of(c.text).rfind(c.message, 0), 0u) << message_of(c.text);
+}
+
+// issue 14: 80 000 nested '[' crashed (SIGSEGV) while the error was printed.
+TEST(WorldTrackJson, DeepNestingIsRefusedQuickly) {
+  EXPECT_EQ(message_of(std::string(80000, '[')),
+            "tracks/x.json: not valid JSON at line 1, column 33: nested more than 32 levels deep");
+  EXPECT_EQ(message_of("{"name": "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[", " + with_segments(kOne).substr(1)),
+            "(no error)");  // brackets inside a string do not count
+  EXPECT_EQ(message_of("{"note": " + std::string(20, '[') + std::string(20, ']') + ", " + with_segments(kOne).substr(1)),
+            "(no error)");
+}
+
+// issue 14: `length_cm` 1e308 never ended; a radius or start of 1e300 was accepted.
+TEST(WorldTrackJson, SizesStopAtAKilometre) {
+  struct Case { std::string text, message; };
+  const Case cases[] = {
+      {with_segments(R"({"type": "straight", "length_cm": 1e308})"),
+       "tracks/x.json: segments[0].length_cm: expected a number <= 100000 (1 km), got 1e+308"},
+      {with_segments(R"({"type": "arc", "radius_cm": 1e300, "angle_deg": 90})"),
+       "tracks/x.json: segments[0].radius_cm: expected a number <= 100000 (1 km), got 1e+300"},
+      {with_segments(kOne, R"("start": {"x_cm": 1e300, "y_cm": 0, "heading_deg": 0}, )"),
+       "tracks/x.json: start.x_cm: expected a number in [-100000, 100000], got 1e+300"},
+      {with_segments(kOne, R"("start": {"x_cm": 0, "y_cm": -1e300, "heading_deg": 0}, )"),
+       "tracks/x.json: start.y_cm: expected a number in [-100000, 100000], got -1e+300"},
+      {with_segments(kOne, R"("start": {"x_cm": 0, "y_cm": 0, "heading_deg": 1e300}, )"),
+       "tracks/x.json: start.heading_deg: expected a number in [-360, 360], got 1e+300"},
+      {with_segments(R"({"type": "straight", "length_cm": 60000}, {"type": "straight", "length_cm": 60000})"),
+       "tracks/x.json: segments: 120000 cm of track, at most 100000 (1 km)"},
+      {with_segments(kOne, R"("obstacles": [{"at_cm": 50, "width_cm": 1e300}], )"),
+       "tracks/x.json: obstacles[0].width_cm: expected a number in [0, 1000], got 1e+300"},
+      {with_segments(kOne, R"("obstacles": [{"at_cm": 50, "offset_cm": -2000}], )"),
+       "tracks/x.json: obstacles[0].offset_cm: expected a number in [-1000, 1000], got -2000"},
+  };
+  for (const Case& c : cases) EXPECT_EQ(message_of(c.text), c.message);
+  EXPECT_EQ(message_of(with_segments(R"({"type": "straight", "length_cm": 100000})")), "(no error)");
+}
+
+// issue 15: `--track oval` with a folder named oval said "not valid JSON at line 1".
+TEST(WorldTrackJson, AFolderIsNotATrackFile) {
+  const std::string dir = testing::TempDir() + "/world_json_oval";
+  std::filesystem::create_directories(dir);
+  for (const std::string& name : {dir, dir + "/"}) {
+    try {
+      Track::load(name);
+      ADD_FAILURE() << "no error";
+    } catch (const lmsim::SimError& e) {
+      EXPECT_EQ(std::string(e.what()), name + ": a folder, not a track file (built-in tracks: paper, curves15, straight, obstacle)");
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 // What a track file says, before any geometry is built: the start pose, the
 // centreline as a list of straights and arcs, obstacles placed by arc length.
-// JSON (extra keys are ignored; angles in degrees only here):
+// JSON (angles in degrees only here; a key not shown is an error, except
+// "description" and "note", which may sit in any object):
 //
 //   {"name": "example", "line_width_cm": 2.0,
 //    "start": {"x_cm": 0, "y_cm": 0, "heading_deg": 0},
@@ -58,9 +59,18 @@ struct TrackSpec {
   std::vector<ObstaclePlacement> obstacles;
 };
 
-// Limits a valid spec keeps.
+// Limits a valid spec keeps. Sizes stop at a kilometre: the twin's run time
+// grows with the track's length, and beyond that numbers only hide mistakes
+// (a length of 1e308 ran for ever, a radius of 1e300 lost every digit).
 inline constexpr double kMaxLineWidthCm = 10.0;
 inline constexpr double kMaxArcAngleDeg = 360.0;
+inline constexpr double kMaxTrackLengthCm = 100000.0;  // all segments together (1 km)
+inline constexpr double kMaxRadiusCm = 100000.0;
+inline constexpr double kMaxCoordinateCm = 100000.0;   // |start.x_cm|, |start.y_cm|
+inline constexpr double kMaxHeadingDeg = 360.0;        // |start.heading_deg|
+inline constexpr double kMaxObstacleCm = 1000.0;       // width_cm, depth_cm, |offset_cm|
+inline constexpr size_t kMaxSegments = 10000;
+inline constexpr size_t kMaxObstacles = 1000;
 
 // Range checks (the JSON reader runs these too); throws SimError.
 void validate(const TrackSpec& spec, const std::string& source);
