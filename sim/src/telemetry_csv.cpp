@@ -210,7 +210,6 @@ TelemetryLog parse_telemetry_log(const std::string& text, const std::string& nam
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const bool stamped = strip_monitor_timestamp(&line);
-    const int shift = stamped ? 16 : 0;  // columns count from the line as written
     log.timestamped = log.timestamped || stamped;
     if (line.rfind("# ", 0) == 0) {
       const size_t eq = line.find('=');
@@ -241,9 +240,9 @@ TelemetryLog parse_telemetry_log(const std::string& text, const std::string& nam
     TelemetryRow row;
     std::string why;
     int col = 0;
-    if (!parse_telemetry_row(line, &row, &why, &col, layout)) throw file_error(name, n, col + shift, why);
+    if (!parse_telemetry_row(line, &row, &why, &col, layout)) throw file_error(name, n, col, why);
     if (!log.rows.empty() && row.t_ms < log.rows.back().t_ms)
-      throw file_error(name, n, 1 + shift, "time goes backwards (" + std::to_string(row.t_ms) + " ms after " +
+      throw file_error(name, n, 1, "time goes backwards (" + std::to_string(row.t_ms) + " ms after " +
                                        std::to_string(log.rows.back().t_ms) + " ms)");
     log.rows.push_back(row);
     log.row_lines.push_back(n);

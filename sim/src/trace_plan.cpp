@@ -1,5 +1,7 @@
 #include "sim/trace_plan.h"
 
+#include <algorithm>
+
 #include "sim/error.h"
 #include "sim/waveform.h"
 
@@ -25,6 +27,16 @@ uint32_t whole(const TelemetryLog& log, const std::string& name, const std::stri
   return static_cast<uint32_t>(n);
 }
 
+// The tick period of a log without "# tick_ms=": the median spacing of its
+// rows (a dropped row makes one spacing longer, a late one two uneven), rounded.
+uint32_t period_of_rows(const TelemetryLog& log) {
+  std::vector<uint32_t> spacing;
+  for (size_t k = 1; k < log.rows.size(); ++k) spacing.push_back(log.rows[k].t_ms - log.rows[k - 1].t_ms);
+  if (spacing.empty()) return 50;
+  std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+  return std::clamp<uint32_t>(spacing[spacing.size() / 2], 1, kMaxTickMs);
+}
+
 }  // namespace
 
 TracePlan plan_trace(const TelemetryLog& log, const std::string& name) {
@@ -37,11 +49,15 @@ TracePlan plan_trace(const TelemetryLog& log, const std::string& name) {
   }
   if (log.changes.size() > kMaxTraceChanges)
     throw SimError(name + ": more than " + std::to_string(kMaxTraceChanges) + " parameter changes while streaming");
-  p.tick_ms = whole(log, name, "tick_ms", 1, kMaxTickMs, 50, "the tick period in ms");
+  p.tick_from_rows = !log.params.count("tick_ms");
+  p.tick_ms = whole(log, name, "tick_ms", 1, kMaxTickMs, p.tick_from_rows ? period_of_rows(log) : 0,
+                    "the tick period in ms");
+  p.ping_ms = whole(log, name, "ping_ms", 1, kMaxTickMs, p.tick_ms, "the ping period in ms");
   p.burst = whole(log, name, "samples", 1, 255, 5, "the samples per tick") != 1;
   if (log.params.empty())
     p.warnings.push_back("the log has no parameter dump (the '# name=value' lines `stream on` prints): the firmware "
-                         "runs with its own settings, which may not be those of the recording");
+                         "runs with its own settings, which may not be those of the recording (tick_ms=" +
+                         std::to_string(p.tick_ms) + " from the rows' times)");
 
   const uint32_t t0 = log.rows.front().t_ms;
   p.tick_of.reserve(log.rows.size());

@@ -9,14 +9,5 @@ set(LM_FUZZ_SEEDS_sim_track_json_fuzz sim/tracks)
 set(LM_FUZZ_SEEDS_sim_waveform_fuzz sim/traces tests/sim/data)
 set(LM_FUZZ_SEEDS_sim_telemetry_log_fuzz sim/traces tests/sim/data)
 
-# The robot JSON reader comes with the robot model (sim/world/robot_spec.h);
-# its harness appears when that header does.
-if(EXISTS ${PROJECT_SOURCE_DIR}/sim/include/sim/world/robot_spec.h)
-  list(APPEND LM_FUZZERS sim_robot_json_fuzz)
-  set(LM_FUZZ_SEEDS_sim_robot_json_fuzz)
-  foreach(dir sim/robots sim/world sim/configs)
-    if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/${dir})
-      list(APPEND LM_FUZZ_SEEDS_sim_robot_json_fuzz ${dir})
-    endif()
-  endforeach()
-endif()
+# The robot JSON reader (sim/world/robot_spec.h) is being added on another
+# branch; its harness is to follow it.

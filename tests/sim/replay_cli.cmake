@@ -69,7 +69,7 @@ lm_cli_refuses(lmsim_replay_hostile_late_waveform_row "late_row.csv:3:1: t_ms 1e
 
 # issue 15: what the Arduino IDE's Serial Monitor saves ("HH:MM:SS.mmm -> "),
 # with a row the firmware dropped: one gap, the rest compared and matching.
-lm_cli_test(lmsim_replay_serial_monitor_log_with_a_drop 0 "0 differ; 1 row missing from the recording"
+lm_cli_test(lmsim_replay_serial_monitor_log_with_a_drop 0 "0 differ. 1 row missing from the recording"
             replay ${LM_BAD}/serial_monitor_drop.log --expect-match)
 lm_cli_test(lmsim_replay_log_without_dump_warns 0 "warning: the log has no parameter dump"
             replay ${LM_BAD}/trace_without_dump.log)

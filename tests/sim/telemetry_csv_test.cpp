@@ -112,12 +112,12 @@ TEST(TelemetryCsv, SerialMonitorTimestampsAreDropped) {
   EXPECT_EQ(log.rows[1].pwm_l, 100);
   ASSERT_EQ(log.changes.size(), 1u);
   EXPECT_EQ(log.changes[0].name, "kp");
-  // Columns in messages count from the line as the file has it.
+  // Messages name the CSV field, as for a line without the timestamp.
   try {
     lmsim::parse_telemetry_log(text + "10:15:03.200 -> 701,2000,143,143,143,-,none,FOLLOW,0,0,0,0,0,CC\n", "ide.txt");
     ADD_FAILURE() << "no error";
   } catch (const lmsim::SimError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("ide.txt:8:21: '2000' is not an ADC count", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("ide.txt:8:2: '2000' is not an ADC count", 0), 0u) << e.what();
   }
   std::string line = "1:02:03.004 -> x";  // not the Serial Monitor's shape: kept
   EXPECT_FALSE(lmsim::strip_monitor_timestamp(&line));

@@ -39,6 +39,8 @@ TEST(TracePlan, BadTickPeriodsNameTheLine) {
     const std::string m = message_of(log_text("# samples=5\n# tick_ms=" + v + "\n", {1201, 1251}));
     EXPECT_EQ(m, "log:3: # tick_ms=" + v + ": expected the tick period in ms, a whole number 1..60000") << v;
   }
+  EXPECT_EQ(message_of(log_text("# ping_ms=-30\n", {1201})),
+            "log:2: # ping_ms=-30: expected the ping period in ms, a whole number 1..60000");
   EXPECT_EQ(message_of(log_text("# samples=x\n", {1201})),
             "log:2: # samples=x: expected the samples per tick, a whole number 1..255");
 }
@@ -61,6 +63,8 @@ TEST(TracePlan, TicksFromTheFirstRow) {
   EXPECT_EQ(p.tick_of, (std::vector<uint32_t>{0, 1, 2, 3}));  // a millisecond early or late is the same tick
   EXPECT_TRUE(p.gaps.empty());
   EXPECT_TRUE(p.warnings.empty());
+  EXPECT_EQ(p.ping_ms, p.tick_ms);  // absent: one ping a tick
+  EXPECT_FALSE(p.tick_from_rows);
 }
 
 // issue 15: a row the firmware dropped is one gap, not hundreds of mismatches.
@@ -88,6 +92,17 @@ TEST(TracePlan, ALogWithoutTheDumpIsWarnedAboutOnce) {
   ASSERT_EQ(p.warnings.size(), 1u);
   EXPECT_NE(p.warnings[0].find("no parameter dump"), std::string::npos);
   EXPECT_EQ(p.tick_ms, 50u);
+  EXPECT_TRUE(p.tick_from_rows);
+  // Without "# tick_ms=" the period is the rows' median spacing: a dropped
+  // row (140 -> 180) and a late one (201) do not change it.
+  std::string rows;
+  for (uint32_t t : {100, 120, 140, 180, 201, 220, 240}) rows += row(t);
+  const lmsim::TracePlan q = lmsim::plan_trace(lmsim::parse_telemetry_log(kHeader + rows, "log"), "log");
+  EXPECT_EQ(q.tick_ms, 20u);
+  EXPECT_EQ(q.tick_of, (std::vector<uint32_t>{0, 1, 2, 4, 5, 6, 7}));
+  EXPECT_EQ(q.dropped, 1u);
+  ASSERT_EQ(q.warnings.size(), 1u);
+  EXPECT_NE(q.warnings[0].find("tick_ms=20 from the rows' times"), std::string::npos) << q.warnings[0];
 }
 
 TEST(TracePlan, AHeaderWithoutRowsAndTooManyParameters) {

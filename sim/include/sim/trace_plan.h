@@ -36,7 +36,9 @@ struct TraceGap {
 };
 
 struct TracePlan {
-  uint32_t tick_ms = 50;           // "# tick_ms=" (the firmware's default when absent)
+  uint32_t tick_ms = 50;           // "# tick_ms=", or when absent the median spacing of the rows
+  bool tick_from_rows = false;     // no "# tick_ms=": tick_ms read from the rows' times
+  uint32_t ping_ms = 50;           // "# ping_ms=" (tick_ms when absent)
   bool burst = true;               // "# samples=" not 1: filt_* is the tick's median of its burst
   std::vector<uint32_t> tick_of;   // per row: ticks after row 0's tick
   std::vector<TraceGap> gaps;

@@ -154,9 +154,9 @@ TEST(WorldTrackJson, UnknownKeysAreRefusedWithTheLikelyOne) {
 TEST(WorldTrackJson, DeepNestingIsRefusedQuickly) {
   EXPECT_EQ(message_of(std::string(80000, '[')),
             "tracks/x.json: not valid JSON at line 1, column 33: nested more than 32 levels deep");
-  EXPECT_EQ(message_of("{"name": "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[", " + with_segments(kOne).substr(1)),
+  EXPECT_EQ(message_of(R"({"name": "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[", )" + with_segments(kOne).substr(1)),
             "(no error)");  // brackets inside a string do not count
-  EXPECT_EQ(message_of("{"note": " + std::string(20, '[') + std::string(20, ']') + ", " + with_segments(kOne).substr(1)),
+  EXPECT_EQ(message_of(R"({"note": )" + std::string(20, '[') + std::string(20, ']') + ", " + with_segments(kOne).substr(1)),
             "(no error)");
 }
 
