@@ -10,25 +10,26 @@ lm_cli_test(lmsim_run_bad_controller 2 "--controller" run --controller fuzzy)
 lm_cli_test(lmsim_run_json_keys 0 "\"battery_runtime_h\"" run --track straight --json)
 
 # issue 14: hostile track files, refused up front with the key path.
+function(lm_refused_track name file json regex)
+  lm_hostile_file(${file} "${json}")
+  lm_cli_refuses(${name} "${file}: ${regex}" run --track ${LM_HOSTILE}/${file})
+endfunction()
 string(REPEAT "[" 80000 lm_nested)
-lm_hostile_file(nested.json "${lm_nested}")
-lm_cli_refuses(lmsim_run_hostile_nested_track "nested.json: not valid JSON at line 1, column 33: nested more than 32 levels deep"
-               run --track ${LM_HOSTILE}/nested.json)
+lm_refused_track(lmsim_run_hostile_nested_track nested.json "${lm_nested}"
+                 "not valid JSON at line 1, column 33: nested more than 32 levels deep")
 set(lm_seg "{\"type\": \"straight\", \"length_cm\": 100}")
-lm_hostile_file(long.json "{\"segments\": [{\"type\": \"straight\", \"length_cm\": 1e308}]}")
-lm_cli_refuses(lmsim_run_hostile_long_track "long.json: segments.0..length_cm: expected a number <= 100000 .1 km., got 1e.308"
-               run --track ${LM_HOSTILE}/long.json)
-lm_hostile_file(radius.json "{\"segments\": [{\"type\": \"arc\", \"radius_cm\": 1e300, \"angle_deg\": 90}]}")
-lm_cli_refuses(lmsim_run_hostile_radius "radius.json: segments.0..radius_cm: expected a number <= 100000"
-               run --track ${LM_HOSTILE}/radius.json)
-lm_hostile_file(start.json "{\"start\": {\"x_cm\": 1e300, \"y_cm\": 0, \"heading_deg\": 0}, \"segments\": [${lm_seg}]}")
-lm_cli_refuses(lmsim_run_hostile_start "start.json: start.x_cm: expected a number in .-100000, 100000., got 1e.300"
-               run --track ${LM_HOSTILE}/start.json)
+lm_refused_track(lmsim_run_hostile_long_track long.json "{\"segments\": [{\"type\": \"straight\", \"length_cm\": 1e308}]}"
+                 "segments.0..length_cm: expected a number <= 100000 .1 km., got 1e.308")
+lm_refused_track(lmsim_run_hostile_radius radius.json
+                 "{\"segments\": [{\"type\": \"arc\", \"radius_cm\": 1e300, \"angle_deg\": 90}]}"
+                 "segments.0..radius_cm: expected a number <= 100000")
+lm_refused_track(lmsim_run_hostile_start start.json
+                 "{\"start\": {\"x_cm\": 1e300, \"y_cm\": 0, \"heading_deg\": 0}, \"segments\": [${lm_seg}]}"
+                 "start.x_cm: expected a number in .-100000, 100000., got 1e.300")
 
 # issue 15, smaller defects: each refused (or answered) at once.
-lm_hostile_file(misspelt.json "{\"line_widht_cm\": 3, \"segments\": [${lm_seg}]}")
-lm_cli_refuses(lmsim_run_track_unknown_key "misspelt.json: line_widht_cm: unknown key .did you mean line_width_cm.."
-               run --track ${LM_HOSTILE}/misspelt.json)
+lm_refused_track(lmsim_run_track_unknown_key misspelt.json "{\"line_widht_cm\": 3, \"segments\": [${lm_seg}]}"
+                 "line_widht_cm: unknown key .did you mean line_width_cm..")
 file(MAKE_DIRECTORY ${LM_HOSTILE}/oval)
 lm_cli_refuses(lmsim_run_track_is_a_folder "oval: a folder, not a track file .built-in tracks: paper" run --track oval)
 set_tests_properties(lmsim_run_track_is_a_folder PROPERTIES WORKING_DIRECTORY ${LM_HOSTILE})
