@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "contract/pins.h"
@@ -166,6 +168,42 @@ TEST(BoardFirmware, TheFirmwareSeesEachPartOnItsPin) {
       EXPECT_NEAR(std::atoi(t.row.dists.at(i).c_str()), 300, 3) << "the firmware measured the part's 30 cm";
     }
   EXPECT_GT(pings, 5u);
+}
+
+// issue 14: nothing is written before the boot banner (on a Nano, Optiboot
+// takes the first second's bytes as programming commands). command() waits
+// for "# eeprom:" by itself, and again after a reset.
+TEST(BoardFirmware, CommandsWaitForTheBootBanner) {
+  lmsim::Board board(LM_FIRMWARE_ELF, [] { return lmsim::Hcsr04::Response{}; });
+  EXPECT_FALSE(board.booted());
+  EXPECT_EQ(board.command("status").rfind("OK state=", 0), 0u);
+  EXPECT_TRUE(board.booted());
+  const auto banner_before = [&board](const std::string& first_write) {
+    size_t banner = SIZE_MAX, reply = SIZE_MAX;
+    for (size_t i = 0; i < board.uart.lines().size(); ++i) {
+      const std::string& t = board.uart.lines()[i].text;
+      if (t.rfind("# eeprom:", 0) == 0) banner = i;
+      if (t.rfind(first_write, 0) == 0 && reply == SIZE_MAX && banner != SIZE_MAX) reply = i;
+    }
+    return banner != SIZE_MAX && reply != SIZE_MAX && banner < reply;
+  };
+  EXPECT_TRUE(banner_before("OK state="));
+  const int resets = board.mcu.resets();
+  board.mcu.external_reset();
+  EXPECT_EQ(board.mcu.resets(), resets + 1);
+  EXPECT_FALSE(board.booted());
+  const size_t from = board.uart.lines().size();
+  EXPECT_EQ(board.command("status").rfind("OK state=", 0), 0u);
+  EXPECT_TRUE(board.booted());
+  bool banner = false;  // the second banner came before the second reply
+  for (size_t i = from; i < board.uart.lines().size(); ++i) {
+    const std::string& t = board.uart.lines()[i].text;
+    if (t.rfind("# eeprom:", 0) == 0) banner = true;
+    if (t.rfind("OK state=", 0) == 0) {
+      EXPECT_TRUE(banner) << "replied before the banner";
+    }
+  }
+  EXPECT_TRUE(banner);
 }
 
 }  // namespace

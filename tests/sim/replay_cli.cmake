@@ -64,6 +64,8 @@ lm_hostile_file(late_row.log "${lm_log_head}# tick_ms=50\n${lm_log_rows}42949672
 lm_cli_refuses(lmsim_replay_hostile_late_row "late_row.log:7:1: t_ms 4294967295 is .* a replay covers at most 3600000 ms"
                replay ${LM_HOSTILE}/late_row.log)
 lm_hostile_file(late_row.csv "t_ms,ir_left_mv,ir_right_mv,distance_cm\n0,700,700,none\n1e9,700,700,none\n")
+lm_cli_refuses(lmsim_replay_hostile_tail "--tail-ms: Value 3600001 not in range" replay ${LM_TRACES}/steer.csv
+               --tail-ms 3600001)
 lm_cli_refuses(lmsim_replay_hostile_late_waveform_row "late_row.csv:3:1: t_ms 1e9 is outside 0..3600000"
                replay ${LM_HOSTILE}/late_row.csv)
 
