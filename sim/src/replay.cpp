@@ -1,6 +1,6 @@
-#include <algorithm>
 #include "sim/replay.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -128,25 +128,15 @@ TraceReplay replay_trace(const TelemetryLog& log, const std::string& name, const
   std::vector<uint32_t> tick_of(plan.tick_of);
   for (uint32_t& t : tick_of) t += 2;
   bool armed = false;
-  // Every echo the log reports, in order, with the tick of the row reporting it.
-  // Pings are sequential, so each ping takes the next echo reported after it
-  // started (with ping_ms > tick_ms, some rows report none: "-").
-  struct Reported {
-    uint32_t tick;
-    EchoField echo;
-  };
-  // A tick whose row the firmware dropped (a gap) reports what the row before
-  // it did, so that its ping does not take a later ping's echo.
-  std::vector<Reported> reported;
-  for (size_t k = 0; k < log.rows.size(); ++k) {
-    if (k > 0)
-      for (uint32_t t = tick_of[k - 1] + 1; t < tick_of[k]; ++t)
-        for (const EchoField& e : log.rows[k - 1].echoes) reported.push_back({t, e});
-    for (const EchoField& e : log.rows[k].echoes) reported.push_back({tick_of[k], e});
-  }
+  // Every echo the log reports, in order, with the tick of the row reporting it
+  // (plan.echoes, ticks shifted as tick_of). Pings are sequential, so each
+  // ping takes the next echo reported after it started (with ping_ms >
+  // tick_ms, some rows report none: "-").
+  std::vector<ReportedEcho> reported(plan.echoes);
+  for (ReportedEcho& e : reported) e.tick += 2;
   size_t next_echo = 0;
   const bool distances = std::any_of(reported.begin(), reported.end(),
-                                     [](const Reported& e) { return e.echo.kind == EchoField::Kind::Width; });
+                                     [](const ReportedEcho& e) { return e.echo.kind == EchoField::Kind::Width; });
   // A ping's echo is reported within ping_ms of the tick it started in; an echo
   // reported later belongs to a later ping (this one's row was not recorded).
   const uint32_t ping_ms = plan.ping_ms;

@@ -83,6 +83,15 @@ TracePlan plan_trace(const TelemetryLog& log, const std::string& name) {
     }
     p.tick_of.push_back(tick);
   }
+  for (size_t k = 0; k < log.rows.size(); ++k) {
+    if (k > 0) {
+      const uint32_t end = p.tick_of[k];
+      const uint32_t from = std::max(p.tick_of[k - 1] + 1, end > kMaxGapEchoTicks ? end - kMaxGapEchoTicks : 0u);
+      for (uint32_t t = from; t < end; ++t)
+        for (const EchoField& e : log.rows[k - 1].echoes) p.echoes.push_back({t, e});
+    }
+    for (const EchoField& e : log.rows[k].echoes) p.echoes.push_back({p.tick_of[k], e});
+  }
   return p;
 }
 

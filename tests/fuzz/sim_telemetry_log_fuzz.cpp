@@ -5,7 +5,8 @@
 // Checked: every refusal is a SimError naming the source; an accepted log has
 // rows in time order with every field within its column's range; an accepted
 // plan has a tick period of 1..kMaxTickMs, ticks strictly increasing, no more
-// than kMaxReplayMs of simulated time, and gaps that add up to the rows missing.
+// than kMaxReplayMs of simulated time, gaps that add up to the rows missing,
+// and every echo of the log in the plan's echoes, in tick order.
 #include <stddef.h>
 #include <stdint.h>
 
@@ -76,5 +77,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   size_t in_gaps = 0;
   for (const lmsim::TraceGap& g : plan.gaps) in_gaps += g.ticks;
   if (in_gaps != missing || plan.dropped != missing) fail("gaps do not add up to the rows missing");
+  size_t echoes = 0;
+  for (const auto& r : log.rows) echoes += r.echoes.size();
+  if (plan.echoes.size() < echoes) fail("the plan lost an echo");
+  for (size_t k = 1; k < plan.echoes.size(); ++k)
+    if (plan.echoes[k].tick < plan.echoes[k - 1].tick) fail("echoes out of order");
   return 0;
 }

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sim/error.h"
 #include "sim/waveform.h"
@@ -79,6 +81,29 @@ TEST(TracePlan, DroppedRowsAreGaps) {
   EXPECT_EQ(p.gaps[0].ticks, 1u);
   EXPECT_EQ(p.gaps[1].ticks, 2u);
   EXPECT_EQ(p.dropped, 3u);
+}
+
+// A dropped row's tick reports the echoes of the row before it; otherwise the
+// ping of that tick would take the next row's echo and every later ping would
+// get its predecessor's. Rows here report one echo each: 5828, 5000, (gap),
+// 4000 us; a long gap copies only its last kMaxGapEchoTicks ticks.
+TEST(TracePlan, AGapReportsTheEchoesOfTheRowBefore) {
+  auto echo_row = [](uint32_t t_ms, const char* echo) {
+    return std::to_string(t_ms) + ",347,143,347,143," + echo + ",none,FOLLOW,1,151,17,127,161,FF\n";
+  };
+  const std::string text = "# tick_ms=50\n" + kHeader + echo_row(1201, "5828") + echo_row(1251, "5000") +
+                           echo_row(1351, "4000") + echo_row(1401, "-") + echo_row(1451 + 50 * 20, "3000");
+  const lmsim::TracePlan p = lmsim::plan_trace(lmsim::parse_telemetry_log(text, "log"), "log");
+  std::vector<std::pair<uint32_t, uint32_t>> got;  // tick, width
+  for (const lmsim::ReportedEcho& e : p.echoes) got.push_back({e.tick, e.echo.width_us});
+  const std::vector<std::pair<uint32_t, uint32_t>> want = {{0, 5828}, {1, 5000}, {2, 5000}, {3, 4000}, {25, 3000}};
+  EXPECT_EQ(got, want);  // the "-" row (tick 4) reports none, and so do the 20 ticks after it
+  const std::string text2 = "# tick_ms=50\n" + kHeader + echo_row(1201, "5828") + echo_row(1201 + 50 * 40, "4000");
+  const lmsim::TracePlan q = lmsim::plan_trace(lmsim::parse_telemetry_log(text2, "log"), "log");
+  ASSERT_EQ(q.echoes.size(), 2 + lmsim::kMaxGapEchoTicks);
+  EXPECT_EQ(q.echoes[1].tick, 40 - lmsim::kMaxGapEchoTicks);
+  EXPECT_EQ(q.echoes[1].echo.width_us, 5828u);
+  EXPECT_EQ(q.echoes.back().tick, 40u);
 }
 
 TEST(TracePlan, TwoRowsInOneTickAreRefused) {

@@ -35,6 +35,17 @@ struct TraceGap {
   uint32_t ticks; // rows missing before it
 };
 
+// An echo the log reports, with the tick of the row that reports it
+// (counted as TracePlan::tick_of).
+struct ReportedEcho {
+  uint32_t tick;
+  EchoField echo;
+};
+
+// At most this many ticks at the end of each gap report the echoes of the row
+// before it: enough for every ping whose echo the next row could hold.
+constexpr uint32_t kMaxGapEchoTicks = 16;
+
 struct TracePlan {
   uint32_t tick_ms = 50;           // "# tick_ms=", or when absent the median spacing of the rows
   bool tick_from_rows = false;     // no "# tick_ms=": tick_ms read from the rows' times
@@ -42,6 +53,10 @@ struct TracePlan {
   bool burst = true;               // "# samples=" not 1: filt_* is the tick's median of its burst
   std::vector<uint32_t> tick_of;   // per row: ticks after row 0's tick
   std::vector<TraceGap> gaps;
+  // Every echo in order. A tick whose row was dropped reports what the row
+  // before it did, so that its ping does not take a later ping's echo (which
+  // would put every later echo one ping late).
+  std::vector<ReportedEcho> echoes;
   size_t dropped = 0;              // rows missing in all
   std::vector<std::string> warnings;
 };
