@@ -84,7 +84,7 @@ TEST(WorldTrackSpec, ValidateAcceptsTheLimits) {
   cases.push_back({wide, "widest tape, radius half of it"});
   TrackSpec away = spec_of({SegmentSpec::straight(10)}, {box_at(5)});
   away.obstacles[0].offset_cm = -250;
-  away.start = {-1e6, 3e5, -7};
+  away.start = {-kMaxCoordinateCm, 3e4, -6};  // -6 rad: -343.8 deg
   cases.push_back({away, "far start, box well right of the line"});
   for (const Case& c : cases) EXPECT_EQ(message_of(c.spec), "(no error)") << c.what;
 }
@@ -104,13 +104,13 @@ TEST(WorldTrackSpec, ValidateErrorTable) {
   add(t, "line_width_cm: expected a number in (0, 10], got 10.5");
   t = one;
   t.start.x_cm = kInf;
-  add(t, "start.x_cm: expected a finite number, got inf");
+  add(t, "start.x_cm: expected a number in [-100000, 100000], got inf");
   t = one;
   t.start.y_cm = kNan;
-  add(t, "start.y_cm: expected a finite number, got nan");
+  add(t, "start.y_cm: expected a number in [-100000, 100000], got nan");
   t = one;
   t.start.heading_rad = -kInf;
-  add(t, "start.heading_deg: expected a finite number, got -inf");
+  add(t, "start.heading_deg: expected a number in [-360, 360], got -inf");
 
   add(spec_of({SegmentSpec::straight(kInf)}), "segments[0].length_cm: expected a finite number > 0, got inf");
   add(spec_of({SegmentSpec::straight(10), SegmentSpec::arc(kNan, 90)}), "segments[1].radius_cm: expected a finite number > 0, got nan");
@@ -125,13 +125,13 @@ TEST(WorldTrackSpec, ValidateErrorTable) {
   add(spec_of({SegmentSpec::arc(25, 90)}, {box_at(40)}), "obstacles[0].at_cm: 40 is beyond the end of the track (39.3 cm)");
   t = spec_of({SegmentSpec::straight(10)}, {box_at(5)});
   t.obstacles[0].offset_cm = kInf;
-  add(t, "obstacles[0].offset_cm: expected a finite number, got inf");
+  add(t, "obstacles[0].offset_cm: expected a number in [-1000, 1000], got inf");
   t = spec_of({SegmentSpec::straight(10)}, {box_at(1), box_at(2)});
   t.obstacles[1].width_cm = kNan;
   add(t, "obstacles[1].width_cm: expected a number > 0, got nan");
   t = spec_of({SegmentSpec::straight(10)}, {box_at(1)});
   t.obstacles[0].depth_cm = kInf;
-  add(t, "obstacles[0].depth_cm: expected a number > 0, got inf");
+  add(t, "obstacles[0].depth_cm: expected a number in [0, 1000], got inf");
 
   for (const Case& c : cases) EXPECT_EQ(message_of(c.spec), c.message);
 }
