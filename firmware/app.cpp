@@ -119,6 +119,7 @@ void App::button(bool down) {
 
 void App::finished(const PilotOutputs& out) {
   stopped_ = out.stopped;
+  stopped_in_ = out.stopped_in & 3;
   fault_ = out.fault;
   const AutoCal& a = pilot_.auto_cal();
   if (out.stopped == Stop::CalDone || (out.stopped == Stop::CalFailed && a.step() == AutoCal::Step::LostLine)) {

@@ -309,7 +309,16 @@ void Commands::say_stopped(App& app) {
     case Stop::LineLost: return say(LM_F("# lost: line not found within search_ms, stopped"));
     case Stop::Obstacle:
       return say(LM_F("# fault: obstacle still ahead after %u tries, stopped"), app.settings_.config.avoid_tries);
-    case Stop::Fault: return say(LM_F("# fault: %s, stopped"), reinterpret_cast<Arg>(fault_flash_name(app.fault_)));
+    case Stop::Fault: {
+      say(LM_F("# fault: %s, stopped"), reinterpret_cast<Arg>(fault_flash_name(app.fault_)));
+      // The fault ended a command that answers when it is done: it gets its answer.
+      app.save_after_cal_ = 0;
+      if (app.stopped_in_ == static_cast<uint8_t>(Pilot::Mode::AutoCal))
+        return say(LM_F("ERR cal auto: stopped by that fault"));
+      if (app.stopped_in_ == static_cast<uint8_t>(Pilot::Mode::Tune))
+        return say(LM_F("ERR tune: stopped by that fault; gains unchanged"));
+      return;
+    }
     case Stop::CalDone: {
       const Robot& r = app.settings_.robot;
       t.put_flash(LM_F("OK cal auto"));

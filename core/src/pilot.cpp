@@ -46,6 +46,7 @@ void Pilot::start_auto_cal(Calibrator* samples, Calibration* levels, Robot* robo
 void Pilot::stop() { mode_ = Mode::Idle; }
 
 void Pilot::finish(PilotOutputs& out, Stop why) {
+  out.stopped_in = static_cast<uint8_t>(mode_);
   mode_ = Mode::Idle;
   out.stopped = why;
   out.command = kCoast;

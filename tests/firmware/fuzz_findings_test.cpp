@@ -1,7 +1,6 @@
 // What the fuzz harnesses (tests/fuzz) found in the firmware, one test per
-// finding, each with the input that showed it (tests/fuzz/known/). Disabled
-// while the firmware still has the defect: these are not this test file's to
-// fix. Run them with --gtest_also_run_disabled_tests; enable each with its fix.
+// finding, each with the input that showed it (tests/fuzz/known/). A finding
+// still open is DISABLED_ (run with --gtest_also_run_disabled_tests) until its fix.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -17,13 +16,14 @@ using FuzzFindings = lm_test::AppFixture;
 // the calibration and the firmware says "# fault: right IR at the rail,
 // stopped" but never answers the line with OK or ERR (docs/serial.md: every
 // line gets one answer), so a host waiting for "OK cal auto"/"ERR cal auto"
-// waits for ever. `tune` ends the same way (Commands::say_stopped, Stop::Fault).
-TEST_F(FuzzFindings, DISABLED_CalAutoEndedByASensorFaultIsAnsweredErr) {
+// waited for ever. Fixed: the fault line is followed by "ERR cal auto: stopped
+// by that fault" (Commands::say_stopped, Stop::Fault); `tune` the same way.
+TEST_F(FuzzFindings, CalAutoEndedByASensorFaultIsAnsweredErr) {
   boot();
   EXPECT_EQ(cmd("cal auto"), "");
   const std::string out = ticks(200, 150, 0);
   EXPECT_NE(out.find("# fault: right IR at the rail"), std::string::npos) << out;
-  EXPECT_NE(out.find("ERR cal auto"), std::string::npos) << out;
+  EXPECT_NE(out.find("ERR cal auto: stopped by that fault"), std::string::npos) << out;
 }
 
 }  // namespace

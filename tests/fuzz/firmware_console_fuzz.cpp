@@ -18,8 +18,6 @@
 //     of anything else would load as bad-value);
 //   - every motor command is within -255..255, and a brake has both duties 0.
 // `reset` and `test hang` reboot the App (settings back from the fake EEPROM).
-// LM_FUZZ_STRICT=1 in the environment also fails on the known defects that the
-// default run tolerates (marked "Known firmware defect" below).
 #include <stddef.h>
 #include <stdint.h>
 #include <string.h>
@@ -153,7 +151,6 @@ struct Harness {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const bool strict = std::getenv("LM_FUZZ_STRICT") != nullptr;
   if (size < 4) return 0;
   fake.reset();
   Harness h;
@@ -203,12 +200,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // Commands that answer when their work is done: at most 40 s of ticks.
     const uint32_t wait_ticks = 40000u / h.app->tick_ms() + 1;
     for (uint32_t t = 0; t < wait_ticks && h.replies < expected; ++t) {
-      const size_t faults = h.faults;
       h.tick();
-      // Known firmware defect (tests/firmware/fuzz_findings_test.cpp): a sensor
-      // fault that ends `cal auto` or `tune` says "# fault: ..." and leaves the
-      // line without its OK/ERR. Tolerated unless LM_FUZZ_STRICT is set.
-      if (h.faults > faults && h.replies < expected && !strict) h.replies = expected;
     }
     if (h.replies != expected)
       fail(h.replies < expected ? "a line was not answered" : "a line was answered more than once",

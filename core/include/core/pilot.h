@@ -63,6 +63,7 @@ struct PilotOutputs {
   State state;
   RunState shown;             // what telemetry and status show
   Stop stopped;
+  uint8_t stopped_in;         // with stopped: the Pilot::Mode that ended (a fault in `cal auto` or `tune`)
   Fault fault;
   MotorCommand command;
 };
