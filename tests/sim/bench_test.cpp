@@ -22,7 +22,7 @@ TEST(Bench, MeasuresTheFirmwaresOwnPeriods) {
   EXPECT_EQ(r.ping_ms, 30);
   EXPECT_EQ(r.samples_to_avoid, 2);  // detect 1 + confirm 1
   EXPECT_GT(r.ticks, 40u);
-  EXPECT_EQ(r.static_ram_bytes, 512u) << "the RAM budget (docs/size.md)";
+  EXPECT_LE(r.static_ram_bytes, 512u) << "the RAM budget (docs/size.md)";
   EXPECT_GE(r.free_ram_bytes, 400u) << "stack margin";
 }
 
