@@ -9,6 +9,7 @@ simavr libsimavr-dev libelf-dev
 googletest libgtest-dev
 libcli11-dev nlohmann-json3-dev
 python3 python3-matplotlib
+parallel
 arduino-core-avr"
 
 missing=""

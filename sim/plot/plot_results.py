@@ -11,6 +11,8 @@ Reads DIR/results.json and writes into DIR whichever of these its sections allow
   paths_lineloss.png      the hairpin line loss, per configuration
   power.png               duty per operating mode (Table VIII)
   tune.png                Ziegler-Nichols sweep: period and amplitude against Kp
+  robustness.png          completion and tracking error against base PWM, nominal robot and the
+                          joint envelope, on the paper track with its box and on curves15
 
 Part of lmsim (GPL-3). Needs python3-matplotlib (Debian).
 """
@@ -260,6 +262,41 @@ def tune(res, out_dir):
     save(fig, out_dir, "tune.png")
 
 
+def robustness(res, out_dir):
+    rob = res.get("robustness", {})
+    if not rob:
+        return
+    configs = list(rob)
+    fig, axes = plt.subplots(len(configs), 2, figsize=(10, 3.6 * len(configs)), squeeze=False)
+    for row, c in zip(axes, configs):
+        r = rob[c]
+        a, b = row
+        for i, track in enumerate(r["tracks"]):
+            for kind, style, marker, label in (("nominal", "-", "o", "nominal"), ("joint", "--", "^", "joint envelope")):
+                cells = [x for x in r[kind] if x["track"] == track and x["trials"] > 0]
+                if not cells:
+                    continue
+                pwm = [x["pwm"] for x in cells]
+                done = [100.0 * x["completed"] / x["trials"] for x in cells]
+                a.plot(pwm, done, style, marker=marker, color=colour(i), label=f"{label}, {track}")
+                err = [(x["pwm"], x["error_cm"]["mean"]) for x in cells if x["error_cm"]["n"] > 0]
+                if err:
+                    b.plot([p for p, _ in err], [e for _, e in err], style, marker=marker, color=colour(i),
+                           label=f"{label}, {track}")
+        b.plot([p for p, *_ in PAPER_SPEED], [e for _, _, e, _ in PAPER_SPEED], ":", marker="s", color=PAPER_COLOUR,
+               label="paper Table V")
+        a.set_ylim(-5, 105)
+        a.set_ylabel("completed (%)")
+        b.set_ylabel("mean |lateral error| (cm)")
+        a.set_title(f"{c}: completion ({r['nominal_n']} nominal, {r['joint_n']} envelope robots)")
+        b.set_title(f"{c}: tracking error")
+        for ax in (a, b):
+            ax.set_xlabel("base PWM")
+            ax.grid(True, alpha=0.3)
+            ax.legend(fontsize=7)
+    save(fig, out_dir, "robustness.png")
+
+
 def main(out_dir):
     with open(os.path.join(out_dir, "results.json")) as f:
         res = json.load(f)
@@ -271,6 +308,7 @@ def main(out_dir):
     paths(res, out_dir, "lineloss", "paths_lineloss.png", zoom=True)
     power(res, out_dir)
     tune(res, out_dir)
+    robustness(res, out_dir)
 
 
 if __name__ == "__main__":

@@ -15,8 +15,10 @@
 #include "sim/experiment/protocol.h"
 #include "sim/experiment/results.h"
 #include "sim/experiment/session.h"
+#include "sim/experiment/shard.h"
 #include "sim/experiment/trial_json.h"
 #include "sim/twin/report.h"
+#include "sim/world/robot_spec.h"
 
 namespace lmsim::cli {
 namespace {
@@ -24,11 +26,51 @@ namespace {
 struct ExperimentArgs {
   experiment::SessionOptions o;
   std::vector<std::string> configs;
+  std::string robot;
   std::string out;
-  std::string from;
+  std::vector<std::string> from;
+  std::string shard;  // K/N
   std::string trial;  // GROUP:INDEX
   bool json = false;
 };
+
+// --from: one results.json is reported again; parts of a sharded run are merged.
+int report_from(ExperimentArgs& a) {
+  std::vector<experiment::Part> parts;
+  for (const std::string& f : a.from) {
+    const nlohmann::json j = experiment::read_json_file(f, "JSON");
+    if (!experiment::is_part_json(j)) {
+      if (a.from.size() > 1)
+        throw SimError(f + ": a results.json, not a part of a sharded run: --from takes one results.json, or parts");
+      return experiment::finish_session(experiment::results_from_json(j, f), a.out, a.json);
+    }
+    parts.push_back(experiment::part_from_json(j, f));
+  }
+  experiment::check_parts(parts, a.from, a.o.experiment);
+  a.o.tty = isatty(STDERR_FILENO);
+  a.o.command_line = experiment::own_command_line();
+  return experiment::finish_session(experiment::merge_session(parts, a.o), a.out, a.json);
+}
+
+// --shard K/N: this part's records, for a later --from.
+int run_part(ExperimentArgs& a) {
+  if (!a.trial.empty()) throw SimError("--shard: not with --trial (one trial needs no shards)");
+  if (a.out.empty() && !a.json) throw SimError("--shard: give --out DIR (writes DIR/part-K-of-N.json) or --json");
+  a.o.shard = experiment::parse_shard(a.shard);
+  a.o.tty = isatty(STDERR_FILENO);
+  a.o.command_line = experiment::own_command_line();
+  const experiment::Part p = experiment::run_session_part(a.o);
+  if (a.json) std::cout << experiment::part_to_json(p).dump() << "\n";
+  if (!a.out.empty()) {
+    if (mkdir(a.out.c_str(), 0755) != 0 && errno != EEXIST) throw SimError(a.out + ": cannot create");
+    const std::string path = a.out + "/part-" + std::to_string(p.shard.index) + "-of-" + std::to_string(p.shard.count) +
+                             ".json";
+    experiment::write_part(path, p);
+    if (!a.json) std::cout << "  wrote " << path << " (" << p.records.size() << " of " << p.plan_trials
+                           << " trials); merge the parts with --from\n";
+  }
+  return p.run.trials_failed > 0 ? 1 : 0;
+}
 
 // One trial of the plan again, as `lmsim run` shows a run: the table, its
 // record, and with --out the run's files and pictures.
@@ -40,7 +82,7 @@ int rerun_trial(ExperimentArgs& a) {
   std::vector<experiment::ConfigRef> configs;
   for (const std::string& c : a.o.configs) configs.push_back(experiment::resolve_config(c));
   experiment::Protocol p = a.o.quick ? experiment::Protocol::quick_protocol() : experiment::Protocol::full();
-  experiment::Plan plan = experiment::plan_experiment(a.o.experiment, p, configs, a.o.elf, a.o.seed);
+  experiment::Plan plan = experiment::plan_experiment(a.o.experiment, p, configs, a.o.elf, a.o.seed, a.o.robot_json);
   const experiment::Group* g = plan.find(name);
   if (!g) {
     std::string names;
@@ -50,7 +92,9 @@ int rerun_trial(ExperimentArgs& a) {
   if (index >= g->trials.size())
     throw SimError("--trial: " + name + " has " + std::to_string(g->trials.size()) + " trials");
   const experiment::TrialSpec& spec = g->trials[index];
-  const twin::TwinResult r = twin::run_twin(experiment::twin_options(spec));
+  twin::TwinOptions o = experiment::twin_options(spec);
+  o.eeprom = experiment::calibrate_trial(spec).eeprom;  // as the session does: calibrated once, saved
+  const twin::TwinResult r = twin::run_twin(o);
   twin::print_twin_table(std::cout, r);
   std::cout << experiment::record_to_json(experiment::measure(spec, r)).dump() << "\n";
   if (!a.out.empty()) {
@@ -69,7 +113,7 @@ Command add_experiment(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "experiment", "the paper's evaluation (Tables IV-VIII) on the twin: randomised trials in parallel");
   sub->add_option("name", a->o.experiment,
-                  "tracking, speed, obstacle, fsm, power, ablation, pictures, or all (everything, and tune)")
+                  "tracking, speed, obstacle, fsm, power, ablation, pictures, robustness, or all (everything, and tune)")
       ->required()
       ->check(CLI::IsMember(experiment::experiment_names()));
   sub->add_option("--trials", a->o.trials, "trials per group (default: the paper's n)")->check(CLI::Range(1, 10000));
@@ -85,13 +129,21 @@ Command add_experiment(CLI::App& app) {
   sub->add_flag("--json", a->json, "print the results as one JSON object");
   sub->add_flag("--quiet", a->o.quiet, "no progress line");
   sub->add_option("--out", a->out, "write DIR/results.json and the figures into DIR, the report to DIR.md");
-  sub->add_option("--from", a->from, "do not run: report the results.json of an earlier run (with --out: redraw)")
+  sub->add_option("--robot", a->robot, "robot file: every trial's robot (default: the nominal one, sim/robots/nominal.json)");
+  sub->add_option("--from", a->from,
+                  "do not run: report the results.json of an earlier run (with --out: redraw), or merge the parts "
+                  "of a sharded run (repeat: --from A.json --from B.json ...) as one run")
       ->check(CLI::ExistingFile);
+  sub->add_option("--shard", a->shard,
+                  "run part K of N of the trials (whole robots; --out DIR writes DIR/part-K-of-N.json, merged with "
+                  "--from)");
   sub->add_option("--trial", a->trial, "run one trial of the plan again, GROUP:INDEX (e.g. fsm/tuned/encounter:3)");
   add_elf_option(sub, &a->o.elf);
   return Command{sub, [a] {
-                   if (!a->from.empty()) return experiment::finish_session(experiment::load_results(a->from), a->out, a->json);
                    if (!a->configs.empty()) a->o.configs = a->configs;
+                   if (!a->robot.empty()) a->o.robot_json = world::robot_json_text(world::load_robot_file(a->robot));
+                   if (!a->from.empty()) return report_from(*a);
+                   if (!a->shard.empty()) return run_part(*a);
                    if (!a->trial.empty()) return rerun_trial(*a);
                    a->o.tty = isatty(STDERR_FILENO);
                    a->o.command_line = experiment::own_command_line();

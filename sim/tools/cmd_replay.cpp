@@ -83,7 +83,10 @@ int run(const ReplayArgs& a) {
 
 Command add_replay(CLI::App& app) {
   auto args = std::make_shared<ReplayArgs>();
-  CLI::App* sub = app.add_subcommand("replay", "run the firmware against a scripted waveform or a recorded trace");
+  CLI::App* sub = app.add_subcommand(
+      "replay",
+      "run the firmware against a scripted waveform or a recorded trace (no --robot: the file gives the sensors' "
+      "readings and no robot is driven)");
   sub->add_option("file", args->file, "waveform CSV (t_ms,ir_left_mv,ir_right_mv,distance_cm[,serial]) "
                                       "or a telemetry log saved from the serial port")
       ->required()

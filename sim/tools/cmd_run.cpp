@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "sim/twin/report.h"
+#include "sim/world/robot_spec.h"
 #include "sim/world/track.h"
 
 namespace lmsim::cli {
@@ -13,6 +14,7 @@ namespace {
 
 struct RunArgs {
   twin::TwinOptions opt;
+  std::string robot, procedure = "config";
   std::string out;
   bool json = false, quiet = false;
 };
@@ -27,6 +29,11 @@ void progress_bar(double fraction, double t_s) {
 
 int run(RunArgs& a) {
   const bool tty = isatty(STDERR_FILENO);
+  if (!a.robot.empty()) a.opt.robot = world::load_robot_file(a.robot);
+  a.opt.procedure = a.procedure == "auto"     ? twin::Procedure::Auto
+                    : a.procedure == "manual" ? twin::Procedure::Manual
+                    : a.procedure == "none"   ? twin::Procedure::None
+                                              : twin::Procedure::FromConfig;
   if (!a.quiet && !a.json) {
     if (tty) a.opt.on_progress = progress_bar;
     else a.opt.on_progress = [last = -10.0](double f, double t) mutable {
@@ -39,8 +46,15 @@ int run(RunArgs& a) {
   a.opt.keep_trace = !a.out.empty();
   const twin::TwinResult r = twin::run_twin(a.opt);
   if (tty && a.opt.on_progress) std::fprintf(stderr, "\r%60s\r", "");
-  if (a.json) std::cout << twin::twin_json(r).dump() << "\n";
-  else twin::print_twin_table(std::cout, r);
+  if (a.json) {
+    nlohmann::json j = twin::twin_json(r);
+    j["robot"] = a.opt.robot.name;
+    std::cout << j.dump() << "\n";
+  } else {
+    twin::print_twin_table(std::cout, r);
+    std::cout << "  robot                              " << a.opt.robot.name
+              << (a.robot.empty() ? " (the nominal robot)" : " (" + a.robot + ")") << "\n";
+  }
   if (!a.out.empty()) {
     twin::write_twin_outputs(a.out, r, a.opt.track);
     if (!a.json) std::cout << "  wrote " << a.out << "/{summary.json,telemetry.log,path.csv,path.png,error.png}\n";
@@ -63,8 +77,17 @@ Command add_run(CLI::App& app) {
   sub->add_option("--controller", a->opt.controller, "pid or onoff")->check(CLI::IsMember({"pid", "onoff"}));
   sub->add_option("--config", a->opt.config, "tuned (default), paper, or a JSON file {\"defaults\":..,\"set\":{..}}")
       ->capture_default_str();
+  sub->add_option("--robot", a->robot,
+                  "robot file (sim/robots/nominal.json is the default robot; keys in docs/twin.md)");
+  sub->add_option("--procedure", a->procedure,
+                  "how the robot is prepared before go: config (what the configuration says: auto for tuned, manual "
+                  "for paper), auto (the README's: cal auto on a straight calibration mat, then put at the start), "
+                  "manual (the paper's: cal white, cal black), none (the firmware's defaults)")
+      ->check(CLI::IsMember({"config", "auto", "manual", "none"}))
+      ->capture_default_str();
   sub->add_option("--seed", a->opt.seed, "noise seed (same seed, same run)")->capture_default_str();
-  sub->add_flag("--randomize", a->opt.randomize, "draw sensor levels, motor spread and start pose from the seed");
+  sub->add_flag("--randomize", a->opt.randomize,
+                "draw sensor levels, motor spread and start pose from the seed, around the robot's own values");
   sub->add_option("--max-time-s", a->opt.max_time_s, "stop after this much simulated time (default: automatic)")
       ->check(CLI::Range(0.0, 36000.0));
   sub->add_option("--start-offset-cm", a->opt.start_lateral_cm, "start this far left (+) or right (-) of the line")

@@ -5,6 +5,7 @@
 #include "sim/error.h"
 #include "sim/experiment/analysis.h"
 #include "sim/experiment/paper_values.h"
+#include "sim/experiment/robustness.h"
 #include "sim/twin/power.h"
 #include "sim/world/track.h"
 
@@ -192,6 +193,9 @@ ExperimentResults analyze_results(const Plan& plan, const Results& res, const Pr
                               analyze_ablation(a.protocol, group(res, "ablation/tuned/" + a.protocol))});
     }
   }
+  for (const std::string& c : configs)
+    if (has("robustness/" + c + "/nominal/paper/pwm" + std::to_string(p.robustness_pwms.front())))
+      out.robustness[c] = analyze_robustness(p, c, res);
   out.paper_checks = paper_consistency();
   return out;
 }

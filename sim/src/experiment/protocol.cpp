@@ -6,8 +6,10 @@
 
 #include "sim/error.h"
 #include "sim/experiment/paper_values.h"
+#include "sim/experiment/robustness.h"
 #include "sim/experiment/tracks.h"
 #include "sim/twin/run_config.h"
+#include "sim/world/robot_spec.h"
 
 #ifndef LM_SOURCE_DIR
 #error "LM_SOURCE_DIR must name the source tree (for sim/configs)"
@@ -34,6 +36,7 @@ struct Builder {
   const Protocol& p;
   const std::string& elf;
   uint32_t base_seed;
+  const std::string& robot_json;
   Plan plan;
 
   TrialSpec base(const ConfigRef& c, const std::string& track_json) const {
@@ -41,6 +44,7 @@ struct Builder {
     s.elf = elf;
     s.config = c.path;
     s.track_json = track_json;
+    s.robot_json = robot_json;
     return s;
   }
   // n trials of spec, seeds trial_seed(base_seed, 0..n-1); adjust(i, spec) per trial.
@@ -63,6 +67,11 @@ struct Builder {
   void add(const std::string& experiment, const ConfigRef& c, const std::string& variant, const TrialSpec& spec,
            int n) {
     add(experiment, c, variant, spec, n, [](int, TrialSpec&) {});
+  }
+
+  double sonar_ahead_cm() const {
+    return robot_json.empty() ? world::RobotSpec{}.sonar_ahead_cm
+                              : world::parse_robot_json(robot_json, "robot").sonar_ahead_cm;
   }
 
   TrialSpec course(const ConfigRef& c, int pwm, const std::string& controller) const {
@@ -93,7 +102,7 @@ struct Builder {
 
   void obstacle(const ConfigRef& c) {
     for (double d : p.bench_distances_cm) {
-      TrialSpec s = base(c, bench_track_json(d));
+      TrialSpec s = base(c, bench_track_json(d, sonar_ahead_cm()));
       s.held = true;
       s.window_s = p.bench_window_s;
       s.max_time_s = p.bench_window_s + 0.2;
@@ -175,6 +184,12 @@ Protocol Protocol::quick_protocol() {
   p.lineloss_n = 3;
   p.power_n = 1;
   p.ablation_n = 1;
+  p.robustness_nominal_n = 1;
+  p.robustness_sweep_n = 1;
+  p.robustness_joint_n = 2;
+  p.robustness_sweep_points = 2;
+  p.robustness_sweep_keys = {"motor_gain.left"};
+  p.robustness_pwms = {200};  // the quickest laps
   return p;
 }
 
@@ -204,8 +219,8 @@ const Group* Plan::find(const std::string& name) const {
 uint32_t trial_seed(uint32_t base_seed, size_t i) { return base_seed * 1000u + static_cast<uint32_t>(i); }
 
 const std::vector<std::string>& experiment_names() {
-  static const std::vector<std::string> names = {"tracking", "speed",    "obstacle", "fsm",
-                                                 "power",    "ablation", "pictures", "all"};
+  static const std::vector<std::string> names = {"tracking", "speed",    "obstacle",   "fsm", "power",
+                                                 "ablation", "pictures", "robustness", "all"};
   return names;
 }
 
@@ -269,7 +284,7 @@ const std::vector<Ablation>& ablations() {
 }
 
 Plan plan_experiment(const std::string& experiment, const Protocol& p, const std::vector<ConfigRef>& configs,
-                     const std::string& elf, uint32_t base_seed) {
+                     const std::string& elf, uint32_t base_seed, const std::string& robot_json) {
   bool known = false;
   for (const std::string& n : experiment_names()) known = known || n == experiment;
   if (!known) {
@@ -277,7 +292,7 @@ Plan plan_experiment(const std::string& experiment, const Protocol& p, const std
     for (const std::string& n : experiment_names()) list += (list.empty() ? "" : ", ") + n;
     throw SimError("unknown experiment '" + experiment + "' (expected one of " + list + ")");
   }
-  Builder b{p, elf, base_seed, {}};
+  Builder b{p, elf, base_seed, robot_json, {}};
   const bool all = experiment == "all";
   for (const ConfigRef& c : configs) {
     if (all || experiment == "tracking") b.tracking(c);
@@ -292,6 +307,10 @@ Plan plan_experiment(const std::string& experiment, const Protocol& p, const std
     b.add("fsm", f, "encounter", b.encounter(f), p.encounter_n);
   }
   if (all || experiment == "ablation") b.ablation();
+  if (all || experiment == "robustness") {
+    for (const ConfigRef& c : configs)
+      if (c.label != "paper" || configs.size() == 1) add_robustness(b.plan, p, c, elf, base_seed);
+  }
   if (all || experiment == "pictures") {
     const ConfigRef f = resolve_config("tuned-paper-fsm");
     TrialSpec e = b.encounter(f);

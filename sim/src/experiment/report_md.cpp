@@ -216,6 +216,11 @@ void reproduce(Doc& d, const ExperimentResults& r) {
        "build/host/bin/lmsim experiment tracking --trials 10 --config tuned --config tuned-binary   # any comparison\n"
        "build/host/bin/lmsim experiment all --trial fsm/tuned/encounter:3 --out /tmp/t3   # one trial again, with pictures\n"
        "build/host/bin/lmsim tune                                # the Ziegler-Nichols procedure alone\n"
+       "build/host/bin/lmsim experiment tracking --robot sim/robots/wide-track.json   # any experiment on your robot\n"
+       "# a bigger run in parts, on as many machines as GNU parallel reaches (--sshlogin), merged into one report:\n"
+       "parallel build/host/bin/lmsim experiment robustness --trials 200 --shard {}/4 --out parts ::: 1 2 3 4\n"
+       "build/host/bin/lmsim experiment robustness --from parts/part-1-of-4.json --from parts/part-2-of-4.json \\\n"
+       "    --from parts/part-3-of-4.json --from parts/part-4-of-4.json --out /tmp/robustness\n"
        "```\n\n";
   d << "`docs/results/results.json` holds every number on this page; `lmsim experiment all --from docs/results/results.json "
        "--out docs/results` redraws the page and the figures without running anything. The run recorded here used seed "
@@ -238,6 +243,7 @@ std::string results_markdown(const ExperimentResults& r, const std::string& figu
   power_section(d, r);
   tune_section(d, r);
   ablation_section(d, r);
+  robustness_section(d, r);
   consistency(d, r);
   cannot_tell(d, r);
   reproduce(d, r);

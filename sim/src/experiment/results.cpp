@@ -115,6 +115,21 @@ void fields(AblationRow& a, F& f) {
   f("baseline", a.baseline);
 }
 template <class F>
+void fields(RobustnessCell& c, F& f) {
+  f("track", c.track), f("pwm", c.pwm), f("trials", c.trials), f("ran", c.ran), f("completed", c.completed);
+  f("met_box", c.met_box), f("passed_box", c.passed_box), f("error_cm", c.error_cm), f("lap_s", c.lap_s);
+  f("progress_m_mean", c.progress_m_mean), f("end_reasons", c.end_reasons);
+}
+template <class F>
+void fields(RobustnessRobot& r, F& f) {
+  f("param", r.param), f("value", r.value), f("cells", r.cells);
+}
+template <class F>
+void fields(Robustness& r, F& f) {
+  f("pwms", r.pwms), f("tracks", r.tracks), f("nominal_n", r.nominal_n), f("sweep_n", r.sweep_n);
+  f("joint_n", r.joint_n), f("nominal", r.nominal), f("joint", r.joint), f("sweep", r.sweep);
+}
+template <class F>
 void fields(TrackGeometry& t, F& f) {
   f("name", t.name), f("line", t.line), f("obstacles", t.obstacles);
 }
@@ -162,14 +177,15 @@ void fields(PaperChecks& c, F& f) {
 template <class F>
 void fields(RunStats& s, F& f) {
   f("trials_requested", s.trials_requested), f("trials_run", s.trials_run), f("trials_failed", s.trials_failed);
-  f("wall_s", s.wall_s), f("simulated_s", s.simulated_s), f("worker_wall_s", s.worker_wall_s);
+  f("calibrations", s.calibrations), f("wall_s", s.wall_s), f("simulated_s", s.simulated_s);
+  f("calibration_simulated_s", s.calibration_simulated_s), f("worker_wall_s", s.worker_wall_s);
   f("failures", s.failures);
 }
 template <class F>
 void fields(Meta& m, F& f) {
   f("experiment", m.experiment), f("quick", m.quick), f("command", m.command), f("base_seed", m.base_seed);
   f("seeds", m.seeds), f("jobs", m.jobs), f("elf", m.elf), f("elf_fingerprint", m.elf_fingerprint);
-  f("configs", m.configs), f("wall_time_s", m.wall_time_s), f("cpu_time_s", m.cpu_time_s);
+  f("configs", m.configs), f("robot", m.robot), f("wall_time_s", m.wall_time_s), f("cpu_time_s", m.cpu_time_s);
   f("load_average_1min", m.load_average_1min), f("run", m.run), f("tune_run", m.tune_run);
   f("firmware", m.firmware);
 }
@@ -177,7 +193,7 @@ template <class F>
 void fields(ExperimentResults& r, F& f) {
   f("meta", r.meta), f("tracking", r.tracking), f("speed", r.speed), f("obstacle", r.obstacle), f("fsm", r.fsm);
   f("power", r.power), f("pictures", r.pictures), f("ablation", r.ablation), f("tune", r.tune);
-  f("paper_checks", r.paper_checks);
+  f("robustness", r.robustness), f("paper_checks", r.paper_checks);
 }
 
 // ---- values
@@ -315,8 +331,11 @@ void read(const json& j, const std::string& path, T& v) {
 
 json results_to_json(const ExperimentResults& r) { return write(r); }
 
-ExperimentResults results_from_json(const json& j, const std::string& source) {
-  ExperimentResults r;
+namespace {
+
+template <class T>
+T read_or_throw(const json& j, const std::string& source) {
+  T r;
   try {
     read(j, "", r);
   } catch (const KeyError& e) {
@@ -326,16 +345,28 @@ ExperimentResults results_from_json(const json& j, const std::string& source) {
   return r;
 }
 
-ExperimentResults load_results(const std::string& path) {
+}  // namespace
+
+ExperimentResults results_from_json(const json& j, const std::string& source) {
+  return read_or_throw<ExperimentResults>(j, source);
+}
+
+json run_stats_to_json(const RunStats& s) { return write(s); }
+
+RunStats run_stats_from_json(const json& j, const std::string& source) { return read_or_throw<RunStats>(j, source); }
+
+json read_json_file(const std::string& path, const std::string& what) {
   std::ifstream f(path);
   if (!f) throw SimError(path + ": cannot read");
-  json j;
   try {
-    j = json::parse(f);
+    return json::parse(f);
   } catch (const json::exception& e) {
-    throw SimError(path + ": not a results.json: " + e.what());
+    throw SimError(path + ": not " + what + ": " + e.what());
   }
-  return results_from_json(j, path);
+}
+
+ExperimentResults load_results(const std::string& path) {
+  return results_from_json(read_json_file(path, "a results.json"), path);
 }
 
 }  // namespace lmsim::experiment

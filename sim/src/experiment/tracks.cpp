@@ -34,13 +34,15 @@ std::string figure_track_json() {
   return world::track_json_text(t);
 }
 
-double sonar_ahead_of_axle_cm() { return world::RobotParams{}.axle_from_front_cm; }
+double sonar_ahead_of_axle_cm() { return world::RobotParams{}.sonar_ahead_cm; }
 
-std::string bench_track_json(double distance_cm) {
+std::string bench_track_json(double distance_cm) { return bench_track_json(distance_cm, sonar_ahead_of_axle_cm()); }
+
+std::string bench_track_json(double distance_cm, double sonar_ahead_cm) {
   TrackSpec t = named("bench-" + world::format_number(distance_cm) + "cm");
   t.segments = {SegmentSpec::straight(150)};
   world::ObstaclePlacement box;
-  box.at_cm = sonar_ahead_of_axle_cm() + distance_cm + box.depth_cm / 2;
+  box.at_cm = sonar_ahead_cm + distance_cm + box.depth_cm / 2;
   t.obstacles = {box};
   return world::track_json_text(t);
 }

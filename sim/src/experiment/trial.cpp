@@ -7,7 +7,9 @@
 #include "sim/experiment/trace_measures.h"
 #include "sim/experiment/trial_json.h"
 #include "sim/experiment/trial_variation.h"
+#include "sim/world/robot_spec.h"
 #include "sim/world/track.h"
+#include "sim/world/track_spec.h"
 #include "sim/world/world_params.h"
 
 namespace lmsim::experiment {
@@ -110,6 +112,7 @@ twin::TwinOptions twin_options(const TrialSpec& s) {
   twin::TwinOptions o;
   o.elf = s.elf;
   o.track_json = s.track_json;
+  if (!s.robot_json.empty()) o.robot = world::parse_robot_json(s.robot_json, "robot_json");
   o.config = s.config;
   o.base_pwm = s.base_pwm;
   o.controller = s.controller;
@@ -132,10 +135,28 @@ twin::TwinOptions twin_options(const TrialSpec& s) {
   return o;
 }
 
-TrialRecord run_trial(const TrialSpec& s) {
+std::string calibration_key(const TrialSpec& s) {
+  // What calibrate_robot() reads (twin.h); everything else set to its default.
+  TrialSpec k;
+  k.elf = s.elf;
+  k.config = s.config;
+  k.robot_json = s.robot_json;
+  k.seed = s.seed;
+  k.randomize = s.randomize;
+  k.held = s.held;  // calibrated by hand, wheels blocked
+  // The mat is taped like the track.
+  k.track_json = world::format_number(world::Track::from_json_text(s.track_json, "track_json").line_width_cm());
+  return spec_key(k);
+}
+
+twin::Calibrated calibrate_trial(const TrialSpec& s) { return twin::calibrate_robot(twin_options(s)); }
+
+TrialRecord run_trial(const TrialSpec& s, const twin::Calibrated* calibrated) {
   TrialRecord out;
   try {
-    out = measure(s, twin::run_twin(twin_options(s)));
+    twin::TwinOptions o = twin_options(s);
+    o.eeprom = calibrated ? calibrated->eeprom : twin::calibrate_robot(o).eeprom;
+    out = measure(s, twin::run_twin(o));
   } catch (const std::exception& e) {
     out.ok = false;
     out.error = e.what();

@@ -21,6 +21,7 @@ void spec_fields(TrialSpec& s, F&& f) {
   f("controller", s.controller);
   f("commands", s.commands);
   f("track_json", s.track_json);
+  f("robot_json", s.robot_json);
   f("base_pwm", s.base_pwm);
   f("seed", s.seed);
   f("randomize", s.randomize);
@@ -159,6 +160,35 @@ TrialRecord record_from_json(const json& j) {
                                    f.at(3).get<double>(), f.at(4).get<double>(), f.at(5).get<double>(),
                                    state_from_json(f.at(6))});
   return r;
+}
+
+json calibrated_to_json(const twin::Calibrated& c) {
+  static const char kHex[] = "0123456789abcdef";
+  std::string hex;
+  hex.reserve(2 * c.eeprom.size());
+  for (uint8_t b : c.eeprom) {
+    hex += kHex[b >> 4];
+    hex += kHex[b & 15];
+  }
+  return {{"eeprom", hex}, {"procedure_replies", c.procedure_replies}, {"sim_time_s", c.sim_time_s},
+          {"wall_time_s", c.wall_time_s}};
+}
+
+twin::Calibrated calibrated_from_json(const json& j) {
+  twin::Calibrated c;
+  const std::string hex = j.at("eeprom").get<std::string>();
+  auto nibble = [&j](char h) -> uint8_t {
+    if (h >= '0' && h <= '9') return static_cast<uint8_t>(h - '0');
+    if (h >= 'a' && h <= 'f') return static_cast<uint8_t>(h - 'a' + 10);
+    throw json::other_error::create(501, "eeprom: not hex", &j);
+  };
+  if (hex.size() % 2) throw json::other_error::create(501, "eeprom: odd length", &j);
+  for (size_t i = 0; i < hex.size(); i += 2)
+    c.eeprom.push_back(static_cast<uint8_t>(nibble(hex[i]) << 4 | nibble(hex[i + 1])));
+  j.at("procedure_replies").get_to(c.procedure_replies);
+  j.at("sim_time_s").get_to(c.sim_time_s);
+  j.at("wall_time_s").get_to(c.wall_time_s);
+  return c;
 }
 
 }  // namespace lmsim::experiment

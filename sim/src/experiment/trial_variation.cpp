@@ -18,8 +18,9 @@ TrialVariation draw_variation(uint32_t seed) {
 }
 
 void apply(const TrialVariation& v, world::WorldParams& w) {
-  w.ir.noise_sigma_mv = v.ir_noise_mv;
-  w.sonar.noise_sigma_cm = v.sonar_noise_cm;
+  // Around the robot's own noise (its robot file's; the ranges are for the nominal one).
+  w.ir.noise_sigma_mv = v.ir_noise_mv * (w.ir.noise_sigma_mv / kIrNoiseNominalMv);
+  w.sonar.noise_sigma_cm = v.sonar_noise_cm * (w.sonar.noise_sigma_cm / kSonarNoiseNominalCm);
 }
 
 }  // namespace lmsim::experiment

@@ -50,6 +50,7 @@ TrialSpec tune_spec(const TuneOptions& o, const std::string& track_json, std::ve
   s.controller = "pid";
   s.base_pwm = o.base_pwm;
   s.track_json = track_json;
+  s.robot_json = o.robot_json;
   s.commands = std::move(commands);
   return s;
 }

@@ -39,14 +39,18 @@ class Run {
  public:
   explicit Run(const TwinOptions& opt);
   TwinResult go();
+  Calibrated calibrate();
 
  private:
+  RunConfig configure();  // the configuration's commands, base_pwm, controller, extra commands
   void physics();
   void camera();
   void arm_timers();
   void on_row(const TimedRow& r);
   void calibrate_sensors();
   void calibrate_on_mat();
+  void boot();
+  void prepare(const RunConfig& cfg);  // the procedure
   Pose placed(const world::Track& t, double s_cm, bool at_start);
   bool on_curve(double s_cm) const;
   double ir_level_mv(const world::Tcrt5000& s, double black_fraction, std::mt19937& rng) const;
@@ -87,6 +91,7 @@ Run::Run(const TwinOptions& opt)
       rng_motor_(opt.seed * 4 + 1),
       rng_ir_(opt.seed * 4 + 2),
       rng_sonar_(opt.seed * 4 + 3) {
+  world::apply(opt.robot, wp_);
   if (opt.randomize) wp_.randomize(rng_world_);
   wp_.ir.ambient_mv = opt.ambient_mv;
   if (opt.tweak_world) opt.tweak_world(wp_);
@@ -272,14 +277,23 @@ void Run::calibrate_on_mat() {
   board_->run_ms(200);
 }
 
-TwinResult Run::go() {
-  const auto wall0 = std::chrono::steady_clock::now();
-  res_.track = track_.name();
-  res_.track_length_cm = track_.length_cm();
+// Boots; a robot calibrated before finds its saved record in EEPROM.
+void Run::boot() {
+  if (!opt_.eeprom.empty()) board_->mcu.set_eeprom(opt_.eeprom);
+  const size_t from = board_->uart.lines().size();
   board_->boot();
+  if (opt_.eeprom.empty()) return;
+  const std::vector<SerialLine>& lines = board_->uart.lines();
+  for (size_t i = from; i < lines.size(); ++i)
+    if (lines[i].text.rfind("# eeprom:", 0) == 0 && lines[i].text.rfind("# eeprom: ok", 0) != 0)
+      throw SimError("the firmware did not load the saved calibration: " + lines[i].text);
+}
+
+RunConfig Run::configure() {
   const RunConfig cfg = load_run_config(opt_.config);
   res_.config = cfg.name;
-  std::vector<std::string> commands = cfg.commands;
+  // A robot booted from its saved record has the configuration already.
+  std::vector<std::string> commands = opt_.eeprom.empty() ? cfg.commands : std::vector<std::string>{};
   if (opt_.base_pwm > 0) commands.push_back("set base_pwm " + std::to_string(opt_.base_pwm));
   if (!opt_.controller.empty()) commands.push_back("set controller " + opt_.controller);
   commands.insert(commands.end(), opt_.extra_commands.begin(), opt_.extra_commands.end());
@@ -287,11 +301,46 @@ TwinResult Run::go() {
     const std::string reply = board_->command(c);
     if (reply.rfind("OK", 0) != 0) throw SimError(cfg.name + ": the firmware refused '" + c + "': " + reply);
   }
+  return cfg;
+}
+
+// The procedure the options (or else the configuration) name.
+void Run::prepare(const RunConfig& cfg) {
   Procedure procedure = opt_.procedure;
   if (procedure == Procedure::FromConfig)
     procedure = cfg.procedure == "manual" ? Procedure::Manual : cfg.procedure == "none" ? Procedure::None : Procedure::Auto;
   if (procedure == Procedure::Auto) calibrate_on_mat();
   else if (procedure == Procedure::Manual) calibrate_sensors();
+}
+
+Calibrated Run::calibrate() {
+  const auto wall0 = std::chrono::steady_clock::now();
+  boot();
+  const RunConfig cfg = load_run_config(opt_.config);
+  for (const std::string& c : cfg.commands) {
+    const std::string reply = board_->command(c);
+    if (reply.rfind("OK", 0) != 0) throw SimError(cfg.name + ": the firmware refused '" + c + "': " + reply);
+  }
+  prepare(cfg);
+  // `save` answers once the record is written (~0.3 s).
+  const std::string saved = board_->command("save", 3000);
+  if (saved.rfind("OK", 0) != 0) throw SimError("save after the calibration failed: " + saved);
+  res_.procedure_replies.push_back(saved);
+  Calibrated c;
+  c.eeprom = board_->mcu.eeprom();
+  c.procedure_replies = res_.procedure_replies;
+  c.sim_time_s = board_->mcu.time_s();
+  c.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return c;
+}
+
+TwinResult Run::go() {
+  const auto wall0 = std::chrono::steady_clock::now();
+  res_.track = track_.name();
+  res_.track_length_cm = track_.length_cm();
+  boot();
+  const RunConfig cfg = configure();
+  if (opt_.eeprom.empty()) prepare(cfg);
   const std::string pwm_reply = board_->command("get base_pwm");
   const int pwm = std::atoi(pwm_reply.substr(pwm_reply.find('=') + 1).c_str());
   board_->start_streaming();
@@ -364,6 +413,14 @@ TwinResult Run::go() {
 TwinResult run_twin(const TwinOptions& opt) {
   Run run(opt);
   return run.go();
+}
+
+Calibrated calibrate_robot(const TwinOptions& opt) {
+  TwinOptions o = opt;
+  o.eeprom.clear();
+  o.start_lateral_cm = o.start_heading_deg = 0;
+  Run run(o);
+  return run.calibrate();
 }
 
 }  // namespace lmsim::twin

@@ -76,7 +76,7 @@ Vec2 Robot::ir_sensor_position(int side) const {
 }
 
 Pose Robot::sonar_pose() const {
-  const Vec2 front = pose_.at(p_.axle_from_front_cm, 0);
+  const Vec2 front = pose_.at(p_.sonar_ahead_cm, p_.sonar_offset_cm);
   return {front.x_cm, front.y_cm, pose_.heading_rad};
 }
 

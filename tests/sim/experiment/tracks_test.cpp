@@ -70,7 +70,14 @@ TEST(ExperimentTracks, PaperAndEncounterAreTheBuiltIns) {
 }
 
 TEST(ExperimentTracks, SonarSitsAtTheChassisFront) {
-  EXPECT_EQ(sonar_ahead_of_axle_cm(), RobotParams{}.axle_from_front_cm);
+  EXPECT_EQ(sonar_ahead_of_axle_cm(), RobotParams{}.sonar_ahead_cm);
+  EXPECT_EQ(RobotParams{}.sonar_ahead_cm, RobotParams{}.axle_from_front_cm);  // on the front edge
+}
+
+TEST(ExperimentTracks, BenchBoxFollowsTheRobotsSonar) {
+  const Track t = Track::from_json_text(bench_track_json(20, 11), "bench");
+  const Obstacle& o = t.obstacles().at(0);
+  EXPECT_NEAR(o.centre.x_cm - o.depth_cm / 2, 11 + 20, 1e-12);
 }
 
 // The box's near face is d cm ahead of the sonar of a robot at the start.

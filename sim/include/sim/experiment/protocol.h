@@ -16,6 +16,9 @@
 //   power       paper-track             the built-in paper track with its box   Table VIII
 //   ablation    the tracking or line-loss protocol (ablation_n trials) or the
 //               encounter protocol (encounter_n) for each sim/configs/*.json
+//   robustness  nominal/.., <key>=<value>/.., joint/.. robots on the paper track and
+//               curves15 at base PWMs (robustness.h); every configuration but
+//               `paper` (it follows no line), which runs only when it is the only one
 //   pictures    one traced run each, for the path pictures
 //
 //   Protocol p = Protocol::full();                 // or quick()
@@ -43,6 +46,14 @@ struct Protocol {
   // Line loss: a hairpin corner, angle uniform in [min, max], left or right.
   double hairpin_min_deg = 100, hairpin_max_deg = 125;
   double hairpin_lost_deg = 145;  // beyond the spin's reach: the search cannot succeed
+  // Robustness (robustness.h): robots across the envelope, on the paper track and curves15.
+  // Each robot runs 8 laps (~300 s simulated): joint_n = 20 keeps the whole protocol
+  // (57 robots) near ten minutes on two cores; --trials N sets nominal_n and joint_n
+  // (issue 13 asks for 200 joint robots: `--trials 200`, sharded over machines).
+  int robustness_nominal_n = 5, robustness_sweep_n = 1, robustness_joint_n = 20;
+  int robustness_sweep_points = 2;               // per parameter, lo to hi (the nominal value left out): the ends
+  std::vector<std::string> robustness_sweep_keys;  // empty: every parameter of the envelope
+  std::vector<int> robustness_pwms = {100, 150, 200, 255};
 
   static Protocol full();
   static Protocol quick_protocol();
@@ -72,8 +83,9 @@ struct Plan {
 // The experiments: tracking, speed, obstacle, fsm, power, ablation, pictures,
 // all (every one of them). Throws SimError for an unknown name.
 const std::vector<std::string>& experiment_names();
+// robot_json: "" for the nominal robot, else every trial's robot (robot_spec.h).
 Plan plan_experiment(const std::string& experiment, const Protocol& p, const std::vector<ConfigRef>& configs,
-                     const std::string& elf, uint32_t base_seed);
+                     const std::string& elf, uint32_t base_seed, const std::string& robot_json = "");
 
 // The ablations and what each measures (the protocol and the figure it changes).
 struct Ablation {

@@ -110,5 +110,7 @@ void fsm_section(Doc& d, const ExperimentResults& r);
 // report_md_power.cpp: Table VIII and the Ziegler-Nichols check
 void power_section(Doc& d, const ExperimentResults& r);
 void tune_section(Doc& d, const ExperimentResults& r);
+// report_md_robustness.cpp: robots across the envelope, at every base PWM
+void robustness_section(Doc& d, const ExperimentResults& r);
 
 }  // namespace lmsim::experiment::md

@@ -148,6 +148,33 @@ struct AblationRow {
   AblationResult result, baseline;
 };
 
+// Robustness (robustness.h): robots on one track at one base PWM.
+struct RobustnessCell {
+  std::string track;              // "paper" (with its box) or "curves15"
+  int pwm = 0;
+  int trials = 0, ran = 0, completed = 0;
+  int met_box = 0, passed_box = 0;  // came to the box; got past it without touching it
+  Summary error_cm;               // per-trial mean |lateral error|
+  Summary lap_s;                  // the completed trials' time from go to the end
+  double progress_m_mean = 0;
+  std::map<std::string, int> end_reasons;  // "timeout", "stuck", "gave up", ... -> trials (completed left out)
+};
+
+// One robot of the sweep: an envelope parameter at one value, the rest nominal.
+struct RobustnessRobot {
+  std::string param;
+  double value = 0;
+  std::vector<RobustnessCell> cells;  // track-major, then base PWM
+};
+
+struct Robustness {
+  std::vector<int> pwms;
+  std::vector<std::string> tracks;
+  int nominal_n = 0, sweep_n = 0, joint_n = 0;
+  std::vector<RobustnessCell> nominal, joint;  // track-major, then base PWM
+  std::vector<RobustnessRobot> sweep;
+};
+
 using Point = std::array<double, 2>;  // x_cm, y_cm
 
 struct TrackGeometry {
@@ -233,6 +260,7 @@ struct Meta {
   int jobs = 1;
   std::string elf, elf_fingerprint;
   std::vector<std::string> configs;
+  std::string robot = "nominal";            // the robot file's name (--robot)
   double wall_time_s = 0, cpu_time_s = 0;
   std::optional<double> load_average_1min;  // absent where the system does not say
   RunStats run;
@@ -250,6 +278,7 @@ struct ExperimentResults {
   std::map<std::string, Picture> pictures;   // "<config>/<variant>"
   std::vector<AblationRow> ablation;
   std::optional<Tune> tune;
+  std::map<std::string, Robustness> robustness;  // configuration -> robots across the envelope
   PaperChecks paper_checks;
 };
 
@@ -259,5 +288,10 @@ struct ExperimentResults {
 nlohmann::json results_to_json(const ExperimentResults& r);
 ExperimentResults results_from_json(const nlohmann::json& j, const std::string& source);
 ExperimentResults load_results(const std::string& path);  // also throws for an unreadable file or bad JSON
+// A JSON file; throws SimError "<path>: cannot read" or "<path>: not <what>: <why>".
+nlohmann::json read_json_file(const std::string& path, const std::string& what);
+// The same for one run's statistics (meta.run), as shard parts keep them.
+nlohmann::json run_stats_to_json(const RunStats& s);
+RunStats run_stats_from_json(const nlohmann::json& j, const std::string& source);
 
 }  // namespace lmsim::experiment

@@ -22,7 +22,9 @@ namespace lmsim::experiment {
 std::string course_track_json();
 std::string paper_track_json();
 std::string figure_track_json();
-std::string bench_track_json(double distance_cm);
+// The box's near face distance_cm ahead of a sonar sonar_ahead_cm ahead of the start (the robot's axle).
+std::string bench_track_json(double distance_cm, double sonar_ahead_cm);
+std::string bench_track_json(double distance_cm);  // the nominal robot's sonar
 std::string encounter_track_json();
 std::string hairpin_track_json(double angle_deg);
 std::string long_straight_track_json(double length_cm);
@@ -32,7 +34,7 @@ std::string long_straight_track_json(double length_cm);
 constexpr double kCourseStraightFromCm = 870;
 constexpr double kCourseStraightToCm = 1270;
 
-// The sonar's distance ahead of the axle (the robot's pose), from RobotParams.
+// The nominal sonar's distance ahead of the axle (the robot's pose), from RobotParams.
 double sonar_ahead_of_axle_cm();
 
 }  // namespace lmsim::experiment

@@ -7,7 +7,7 @@
 //   s.elf = "build/avr/bin/linemaster.elf";
 //   s.track_json = lmsim::experiment::course_track_json();
 //   s.seed = 1000;                                   // same seed, same trial
-//   lmsim::experiment::TrialRecord r = lmsim::experiment::run_trial(s);
+//   lmsim::experiment::TrialRecord r = lmsim::experiment::run_trial(s);   // calibrates, then runs
 //   r.completed, r.error_mean_cm, r.events.avoid_s ...
 #pragma once
 #include <stdint.h>
@@ -30,6 +30,7 @@ struct TrialSpec {
   std::string controller;             // "" = the configuration's, "pid", "onoff"
   std::vector<std::string> commands;  // more serial commands before go (e.g. "set kp 8")
   std::string track_json;             // tracks.h
+  std::string robot_json;             // "" = the nominal robot; else a robot file's text (robot_spec.h)
   int base_pwm = 150;
   uint32_t seed = 1;
   bool randomize = true;              // the twin's per-trial draw and draw_variation()
@@ -80,7 +81,16 @@ struct TrialRecord {
   std::map<std::string, std::string> params;  // the firmware's parameter dump (traced trials only)
 };
 
-TrialRecord run_trial(const TrialSpec& s);  // never throws: a failure is ok = false
+// The README's procedure, once per robot: every trial of the same robot (seed,
+// robot, configuration, tape width) shares one calibration, saved to EEPROM,
+// and boots with it, as a user calibrates once and then runs. Trials with the
+// same calibration_key() calibrate identically; calibrate_trial() does it.
+std::string calibration_key(const TrialSpec& s);
+twin::Calibrated calibrate_trial(const TrialSpec& s);  // throws SimError
+
+// Never throws: a failure is ok = false. Without `calibrated` it calibrates
+// first (the same robot as with it: the result does not depend on which).
+TrialRecord run_trial(const TrialSpec& s, const twin::Calibrated* calibrated = nullptr);
 // The twin's options for a spec, and the measurements from its result (what run_trial does).
 twin::TwinOptions twin_options(const TrialSpec& s);
 TrialRecord measure(const TrialSpec& s, const twin::TwinResult& r);

@@ -18,4 +18,8 @@ nlohmann::json record_to_json(const TrialRecord& r);
 // Throws nlohmann::json::exception on a malformed object.
 TrialRecord record_from_json(const nlohmann::json& j);
 
+// A saved calibration (the EEPROM as hex); from_json throws nlohmann::json::exception.
+nlohmann::json calibrated_to_json(const twin::Calibrated& c);
+twin::Calibrated calibrated_from_json(const nlohmann::json& j);
+
 }  // namespace lmsim::experiment

@@ -20,10 +20,11 @@ struct WorldParams;
 
 namespace lmsim::experiment {
 
-// Uniform ranges (nominal in the middle, see docs/twin.md).
+// Uniform ranges (nominal in the middle, see docs/twin.md). The noise ranges
+// are for the nominal robot; a robot file's noise scales them (apply()).
 constexpr double kAmbientMaxMv = 300;              // 0..300 mV: indoor daylight, lamps; calibration follows it
-constexpr double kIrNoiseMinMv = 6, kIrNoiseMaxMv = 14;        // nominal 10 mV (~2 LSB)
-constexpr double kSonarNoiseMinCm = 0.2, kSonarNoiseMaxCm = 0.4;  // nominal 0.3 cm
+constexpr double kIrNoiseMinMv = 6, kIrNoiseMaxMv = 14, kIrNoiseNominalMv = 10;  // ~2 LSB
+constexpr double kSonarNoiseMinCm = 0.2, kSonarNoiseMaxCm = 0.4, kSonarNoiseNominalCm = 0.3;
 
 struct TrialVariation {
   double ambient_mv = 0;
@@ -33,7 +34,8 @@ struct TrialVariation {
 
 TrialVariation draw_variation(uint32_t seed);
 
-// Sets the noise levels in w (the ambient light goes through TwinOptions::ambient_mv).
+// Sets the noise levels in w, scaled by the robot's own (the ambient light goes
+// through TwinOptions::ambient_mv).
 void apply(const TrialVariation& v, world::WorldParams& w);
 
 }  // namespace lmsim::experiment

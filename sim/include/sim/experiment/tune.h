@@ -38,6 +38,7 @@ struct TuneOptions {
   double start_offset_cm = 1.0; // the kick that starts the oscillation
   int verify_n = 10;
   uint32_t base_seed = 1;
+  std::string robot_json;       // "" = the nominal robot
 };
 TuneOptions default_tune_options(bool quick);
 

@@ -1,5 +1,5 @@
-// The digital twin: the real firmware ELF drives the world model in closed
-// loop. Every millisecond of simulated time (a cycle timer, so physics and MCU
+// The digital twin: the real firmware ELF drives the world model of a robot
+// (robot_spec.h: the nominal one or a robot file's) in closed loop. Every millisecond of simulated time (a cycle timer, so physics and MCU
 // share one clock) the L298N outputs move the robot, and the IR sensors' new
 // millivolts go to the ADC; each ping asks the sonar model. The firmware is
 // configured over serial exactly as a user would (preset, `set`s, then the
@@ -14,7 +14,11 @@
 //   o.track = "paper";
 //   lmsim::twin::TwinResult r = lmsim::twin::run_twin(o);
 //   r.completed, r.tracking.mean, r.state_time_s[lm::RunState::Avoid] ...
+//   o.eeprom = lmsim::twin::calibrate_robot(o).eeprom;   // calibrate once, then
+//   for (int pwm : {100, 200}) { o.base_pwm = pwm; run_twin(o); }   // run it as often as you like
 #pragma once
+#include <stdint.h>
+
 #include <functional>
 #include <map>
 #include <string>
@@ -24,6 +28,7 @@
 #include "sim/parts/uart_link.h"
 #include "sim/stats.h"
 #include "sim/twin/power.h"
+#include "sim/world/robot_spec.h"
 
 namespace lmsim::world {
 struct WorldParams;
@@ -45,6 +50,7 @@ struct TwinOptions {
   std::string elf;
   std::string track = "paper";   // built-in name or JSON file
   std::string track_json;        // if set: the track itself, as JSON text (overrides track)
+  world::RobotSpec robot;        // the robot (default nominal; world::load_robot_file for --robot)
   std::string config = "tuned";  // preset or JSON file (run_config.h)
   int base_pwm = -1;             // > 0: `set base_pwm`
   std::string controller;        // "pid" / "onoff": `set controller`
@@ -56,6 +62,11 @@ struct TwinOptions {
   double ambient_mv = 0;         // IR ambient offset (sunlight)
   double max_time_s = 0;         // 0: 3 x the track at the nominal speed, + 30 s
   Procedure procedure = Procedure::FromConfig;
+  // Non-empty: the robot was calibrated before (calibrate_robot()) and these
+  // are its EEPROM contents. It boots with them, as a user's robot does after
+  // `save`, and skips the procedure and the configuration's commands (the
+  // saved record has them); base_pwm, controller and extra_commands follow.
+  std::vector<uint8_t> eeprom;
   double camera_hz = 240;
   bool keep_trace = true;        // samples and serial lines for pictures/CSV
   // Called after the per-trial draw, before the robot is built: change any
@@ -107,5 +118,17 @@ struct TwinResult {
 
 // Throws SimError for bad tracks, configurations or firmware that will not boot.
 TwinResult run_twin(const TwinOptions& opt);
+
+// A robot calibrated once and saved: boot, the configuration's commands, the
+// procedure (auto: on the calibration mat, with the track's tape), `save`.
+// Deterministic in the options it reads: elf, config, robot, seed, randomize,
+// ambient_mv, tweak_world, procedure and the track's line width (not the
+// start pose, extra_commands, base_pwm or controller).
+struct Calibrated {
+  std::vector<uint8_t> eeprom;                 // 1024 bytes
+  std::vector<std::string> procedure_replies;  // the procedure's answers, then save's
+  double sim_time_s = 0, wall_time_s = 0;
+};
+Calibrated calibrate_robot(const TwinOptions& opt);
 
 }  // namespace lmsim::twin

@@ -2,7 +2,7 @@
 // chassis rectangle, and where its sensors sit. The pose is the midpoint of
 // the drive axle; heading 0 = +x, counter-clockwise positive.
 //
-//           front (sonar at the centre, facing forward)
+//           front (sonar at the centre, facing forward: sonar_ahead_cm)
 //      +-----------+   ^ heading
 //      |   L . R   |   |  IR pair: sensor_ahead_cm ahead of the axle,
 //      |           |   |  sensor_spacing_cm apart (L = left, side 0)
@@ -36,6 +36,8 @@ struct RobotParams {
   double axle_from_front_cm = 14.0;  // axle 6 cm from the rear edge, caster at the front
   double sensor_ahead_cm = 8.0;      // IR pair ahead of the axle (must be > 0 to steer stably)
   double sensor_spacing_cm = 3.0;    // paper: 3 cm apart, centred
+  double sonar_ahead_cm = 14.0;      // HC-SR04 ahead of the axle: on the front edge
+  double sonar_offset_cm = 0.0;      // + left of the centreline
   MotorParams motor;                 // nominal motor (both sides)
   std::array<double, 2> motor_gain{1.0, 1.0};  // per-trial spread, left and right
 };
@@ -62,7 +64,7 @@ class Robot {
   const MotorModel& motor(int side) const { return motors_[side == 0 ? 0 : 1]; }
 
   Vec2 ir_sensor_position(int side) const;  // 0 = left, 1 = right
-  Pose sonar_pose() const;                  // front centre, facing forward
+  Pose sonar_pose() const;                  // sonar_ahead_cm ahead (front centre), facing forward
   Quad footprint() const { return footprint_at(pose_); }
   Quad footprint_at(Pose p) const;          // chassis rectangle, counter-clockwise
 

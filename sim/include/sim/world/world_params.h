@@ -1,9 +1,12 @@
 // Every parameter of the world model in one place, with the per-trial
 // variations experiments draw by seed: each IR sensor's white and black level
 // and each motor's gain, uniform within +- the spreads below. randomize()
-// always starts from the nominal values, so the same seed gives the same trial.
+// always starts from the robot's own values (the nominal robot, or what
+// robot_spec.h's apply() set from a robot file), so the same seed gives the
+// same trial.
 //
 //   lmsim::world::WorldParams w;             // nominal robot, sensors, sonar
+//   lmsim::world::apply(load_robot_file("sim/robots/mine.json"), w);  // or a robot of your own
 //   std::mt19937 rng(seed);
 //   w.randomize(rng);                        // this trial's sensor and motor spread
 //   lmsim::world::Robot robot(w.robot);
@@ -20,16 +23,21 @@
 namespace lmsim::world {
 
 struct WorldParams {
-  RobotParams robot;  // robot.motor_gain is drawn by randomize()
-  TcrtParams ir;      // nominal sensor; ir_sensor(side) adds the drawn offsets
+  RobotParams robot;  // robot.motor_gain is drawn by randomize() around motor_gain_nominal
+  TcrtParams ir;      // both sensors' mean; ir_sensor(side) adds that side's offsets
   SonarParams sonar;
 
-  // Per-trial spreads (uniform, +-).
+  // The robot's own values around which randomize() draws (a robot file's).
+  std::array<double, 2> motor_gain_nominal{1.0, 1.0};
+  std::array<double, 2> ir_white_side_mv{0, 0};  // each sensor's level minus ir.white_mv
+  std::array<double, 2> ir_black_side_mv{0, 0};
+
+  // Per-trial spreads (uniform, +-; the motors' relative to their nominal gain).
   double ir_white_spread_mv = 60;
   double ir_black_spread_mv = 150;
   double motor_gain_spread = 0.03;
 
-  // Drawn by randomize(); 0 = nominal.
+  // Drawn by randomize(); 0 = the robot's own level.
   std::array<double, 2> ir_white_offset_mv{0, 0};
   std::array<double, 2> ir_black_offset_mv{0, 0};
 
