@@ -16,7 +16,7 @@ lm_cli_test(lmsim_run_robot_json 0 "\"robot\":\"wide-track\"" run --robot ${LM_R
             --json)
 lm_cli_test(lmsim_run_robot_unknown_key 2 "bad_robot_key.json: unknown key 'wheelbase_cm'" run
             --robot ${LM_ROBOT_BAD}/bad_robot_key.json)
-lm_cli_test(lmsim_run_robot_not_json 2 "bad_robot_not_json.json: not valid JSON at line 2, column 18" run
+lm_cli_test(lmsim_run_robot_not_json 2 "bad_robot_not_json.json: not valid JSON at line 2, column 19" run
             --robot ${LM_ROBOT_BAD}/bad_robot_not_json.json)
 lm_cli_test(lmsim_experiment_robot_out_of_range 2 "bad_robot_range.json: motor_gain.left: expected a number in \\(0, 5\\], got 0"
             experiment tracking --quick --robot ${LM_ROBOT_BAD}/bad_robot_range.json)

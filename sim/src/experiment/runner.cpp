@@ -53,6 +53,7 @@ TrialList distinct_trials(const Plan& plan) {
         list.trials.push_back(t);
         const auto r = robot_of.emplace(calibration_key(t), robot_of.size()).first;
         list.robot.push_back(r->second);
+        list.first_use.push_back(g.name + ":" + std::to_string(s.size()));
       }
       s.push_back(it->second);
     }
@@ -138,17 +139,17 @@ std::map<size_t, TrialRecord> run_trials(const TrialList& list, const std::vecto
       }
     }
   }
-  add_record_stats(records, st);
+  add_record_stats(list, records, st);
   st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (stats) *stats = st;
   return records;
 }
 
-void add_record_stats(const std::map<size_t, TrialRecord>& records, RunStats& st) {
+void add_record_stats(const TrialList& list, const std::map<size_t, TrialRecord>& records, RunStats& st) {
   for (const auto& [i, r] : records) {  // in distinct order: the same failures listed whatever the pool did
     if (!r.ok) {
       ++st.trials_failed;
-      if (st.failures.size() < 5) st.failures.push_back(r.error);
+      if (st.failures.size() < 5) st.failures.push_back("--trial " + list.first_use.at(i) + ": " + r.error);
     }
     st.simulated_s += r.sim_time_s;
     st.worker_wall_s += r.wall_time_s;

@@ -222,7 +222,7 @@ ExperimentResults merge_session(const std::vector<Part>& parts, const SessionOpt
     cpu += p.cpu_time_s;
     jobs += p.jobs;
   }
-  add_record_stats(records, run);  // as run_trials counts them
+  add_record_stats(list, records, run);  // as run_trials counts them
   run.trials_requested = list.requested;
   const Results res = assemble(list, records);
   if (s.tuning) {  // the tuning check runs here: it needs the ELF the parts ran

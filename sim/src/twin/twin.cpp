@@ -42,7 +42,8 @@ class Run {
   Calibrated calibrate();
 
  private:
-  RunConfig configure();  // the configuration's commands, base_pwm, controller, extra commands
+  std::vector<std::string> commands(const RunConfig& cfg) const;  // what to send before `go`
+  void send(const RunConfig& cfg, const std::string& command);     // throws unless OK
   void physics();
   void camera();
   void arm_timers();
@@ -50,7 +51,7 @@ class Run {
   void calibrate_sensors();
   void calibrate_on_mat();
   void boot();
-  void prepare(const RunConfig& cfg);  // the procedure
+  void prepare(const RunConfig& cfg, const std::vector<std::string>& commands);  // the procedure
   Pose placed(const world::Track& t, double s_cm, bool at_start);
   bool on_curve(double s_cm) const;
   double ir_level_mv(const world::Tcrt5000& s, double black_fraction, std::mt19937& rng) const;
@@ -243,6 +244,14 @@ void Run::on_row(const TimedRow& r) {
   }
 }
 
+// What goes before `cal auto`: the preset, and the settings it uses itself.
+bool is_calibration_command(const std::string& c) {
+  if (c.rfind("defaults ", 0) == 0) return true;
+  for (const char* key : {"set cal_", "set track_mm", "set robot_measured", "set spin_"})
+    if (c.rfind(key, 0) == 0) return true;
+  return false;
+}
+
 void Run::calibrate_sensors() {
   // The paper's threshold calibration, as a user does it: sensors over white,
   // `cal white`; over black, `cal black`.
@@ -266,7 +275,7 @@ void Run::calibrate_on_mat() {
   robot_.set_obstacles(&mat_.obstacles());
   robot_.reset(placed(mat_, kMatStartCm, false));
   board_->run_ms(200);
-  // Two turns at up to 12 s each, then the 1.5 s straight.
+  // Two turns at up to 12 s each, then the 4 s straight.
   const std::string reply = board_->command("cal auto", 30000);
   res_.procedure_replies.push_back(reply);
   if (reply.rfind("OK", 0) != 0) throw SimError("cal auto on the calibration mat failed: " + reply);
@@ -289,39 +298,48 @@ void Run::boot() {
       throw SimError("the firmware did not load the saved calibration: " + lines[i].text);
 }
 
-RunConfig Run::configure() {
-  const RunConfig cfg = load_run_config(opt_.config);
-  res_.config = cfg.name;
-  // A robot booted from its saved record has the configuration already.
+// The configuration's commands (not for a robot booted from its saved record:
+// that has them), then base_pwm, controller and the extra commands.
+std::vector<std::string> Run::commands(const RunConfig& cfg) const {
   std::vector<std::string> commands = opt_.eeprom.empty() ? cfg.commands : std::vector<std::string>{};
   if (opt_.base_pwm > 0) commands.push_back("set base_pwm " + std::to_string(opt_.base_pwm));
   if (!opt_.controller.empty()) commands.push_back("set controller " + opt_.controller);
   commands.insert(commands.end(), opt_.extra_commands.begin(), opt_.extra_commands.end());
-  for (const std::string& c : commands) {
-    const std::string reply = board_->command(c);
-    if (reply.rfind("OK", 0) != 0) throw SimError(cfg.name + ": the firmware refused '" + c + "': " + reply);
-  }
-  return cfg;
+  return commands;
 }
 
-// The procedure the options (or else the configuration) name.
-void Run::prepare(const RunConfig& cfg) {
+void Run::send(const RunConfig& cfg, const std::string& c) {
+  const std::string reply = board_->command(c);
+  if (reply.rfind("OK", 0) != 0) throw SimError(cfg.name + ": the firmware refused '" + c + "': " + reply);
+}
+
+// The procedure the options (or else the configuration) name, and the commands around it.
+void Run::prepare(const RunConfig& cfg, const std::vector<std::string>& commands) {
   Procedure procedure = opt_.procedure;
   if (procedure == Procedure::FromConfig)
     procedure = cfg.procedure == "manual" ? Procedure::Manual : cfg.procedure == "none" ? Procedure::None : Procedure::Auto;
-  if (procedure == Procedure::Auto) calibrate_on_mat();
-  else if (procedure == Procedure::Manual) calibrate_sensors();
+  if (procedure == Procedure::Auto) {
+    // As a user does it: the preset and what the calibration itself uses
+    // (cal_pwm, track_mm, ...), `cal auto` on the shipped controller, then
+    // every other change, so that a configuration that cannot follow a line
+    // (an ablation) is still calibrated.
+    std::vector<std::string> after;
+    for (const std::string& c : commands)
+      if (is_calibration_command(c)) send(cfg, c);
+      else after.push_back(c);
+    calibrate_on_mat();
+    for (const std::string& c : after) send(cfg, c);
+  } else {
+    for (const std::string& c : commands) send(cfg, c);
+    if (procedure == Procedure::Manual) calibrate_sensors();
+  }
 }
 
 Calibrated Run::calibrate() {
   const auto wall0 = std::chrono::steady_clock::now();
   boot();
   const RunConfig cfg = load_run_config(opt_.config);
-  for (const std::string& c : cfg.commands) {
-    const std::string reply = board_->command(c);
-    if (reply.rfind("OK", 0) != 0) throw SimError(cfg.name + ": the firmware refused '" + c + "': " + reply);
-  }
-  prepare(cfg);
+  prepare(cfg, cfg.commands);
   // `save` answers once the record is written (~0.3 s).
   const std::string saved = board_->command("save", 3000);
   if (saved.rfind("OK", 0) != 0) throw SimError("save after the calibration failed: " + saved);
@@ -339,8 +357,13 @@ TwinResult Run::go() {
   res_.track = track_.name();
   res_.track_length_cm = track_.length_cm();
   boot();
-  const RunConfig cfg = configure();
-  if (opt_.eeprom.empty()) prepare(cfg);
+  const RunConfig cfg = load_run_config(opt_.config);
+  res_.config = cfg.name;
+  if (opt_.eeprom.empty()) {
+    prepare(cfg, commands(cfg));
+  } else {
+    for (const std::string& c : commands(cfg)) send(cfg, c);
+  }
   const std::string pwm_reply = board_->command("get base_pwm");
   const int pwm = std::atoi(pwm_reply.substr(pwm_reply.find('=') + 1).c_str());
   board_->start_streaming();

@@ -44,8 +44,11 @@ TEST(WorldRobotEnvelope, SetChangesOnlyItsParameter) {
     Build b;
     p.set(b, p.hi);
     EXPECT_EQ(p.get(b), p.hi);
-    for (const EnvelopeParam& q : envelope())
-      if (q.key != p.key) EXPECT_EQ(q.get(b), q.nominal) << q.key;
+    for (const EnvelopeParam& q : envelope()) {
+      if (q.key != p.key) {
+        EXPECT_EQ(q.get(b), q.nominal) << q.key;
+      }
+    }
   }
 }
 

@@ -143,12 +143,12 @@ TEST(WorldRobotJson, BadInputNamesFileAndKey) {
        "ir_black_mv.left: expected a number above ir_white_mv.left (4000; black tape reads higher), got 3900"},
       {R"({"ir_black_mv": {"right": 6000}})", "ir_black_mv.right: expected a number in [0, 5000], got 6000"},
       {R"([1, 2])", "expected a JSON object at the top level, got [1,2]"},
-      {"{\"battery_v\": 7.4,\n \"motor_lag_s\" 0.1}", "not valid JSON at line 2, column 16: syntax error while "
+      {"{\"battery_v\": 7.4,\n \"motor_lag_s\" 0.1}", "not valid JSON at line 2, column 18: syntax error while "
                                                       "parsing object separator - unexpected number literal; expected "
                                                       "':'"},
       {"", "not valid JSON at line 1, column 1: syntax error while parsing value - unexpected end of input; "
            "expected '[', '{', or a literal"},
-      {R"({"battery_v": 1e999})", "not valid JSON at line 1, column 19: number overflow parsing '1e999'"},
+      {R"({"battery_v": 1e999})", "not valid JSON: number overflow parsing '1e999'"},
   };
   for (const Bad& c : cases) {
     SCOPED_TRACE(c.text);

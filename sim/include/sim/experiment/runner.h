@@ -59,6 +59,7 @@ struct TrialList {
   std::vector<size_t> robot;                         // per trial: its robot (distinct calibration key)
   size_t robots = 0;
   std::map<std::string, std::vector<size_t>> slots;  // group -> distinct index per trial
+  std::vector<std::string> first_use;                // per trial: "group:k" where it first appears (--trial)
   size_t requested = 0;
 };
 TrialList distinct_trials(const Plan& plan);
@@ -67,9 +68,9 @@ std::vector<size_t> shard_trials(const TrialList& list, Shard shard);  // ascend
 // Runs the trials `which` (distinct indices) and the calibrations they need.
 std::map<size_t, TrialRecord> run_trials(const TrialList& list, const std::vector<size_t>& which,
                                          const RunOptions& opt, RunStats* stats = nullptr);
-// Adds the records' count, failures (the first few reasons, in distinct
-// order), simulated and worker time to st.
-void add_record_stats(const std::map<size_t, TrialRecord>& records, RunStats& st);
+// Adds the records' count, failures (the first few, in distinct order, each
+// named by its --trial), simulated and worker time to st.
+void add_record_stats(const TrialList& list, const std::map<size_t, TrialRecord>& records, RunStats& st);
 // Each group's records from the records of every distinct trial; throws
 // SimError naming the first trial that has none.
 Results assemble(const TrialList& list, const std::map<size_t, TrialRecord>& records);
