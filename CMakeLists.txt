@@ -12,7 +12,9 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_CXX_EXTENSIONS ON)
 if(LM_AVR)
-  set(CMAKE_CXX_STANDARD 14)  # gnu++14: the newest avr-g++ 5.4 does fully
+  # gnu++11, because the Arduino IDE compiles the sketch (make arduino) with
+  # -std=gnu++11 and no way to change it: what builds here builds there.
+  set(CMAKE_CXX_STANDARD 11)
 else()
   set(CMAKE_CXX_STANDARD 17)
   set(CMAKE_CXX_EXTENSIONS OFF)
@@ -22,6 +24,16 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # Warnings are errors in both trees.
 add_library(lm_warnings INTERFACE)
 target_compile_options(lm_warnings INTERFACE -Wall -Wextra -Werror)
+
+# The fuzz tree (clang, libFuzzer): only the harnesses and what they link.
+# The host tree builds it in build/host/fuzz (tests/fuzz/host.cmake).
+option(LM_FUZZ "Build only the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
+if(LM_FUZZ)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  add_subdirectory(contract)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 if(LM_AVR)
   include(toolchain/avr-firmware.cmake)
@@ -47,6 +59,7 @@ add_subdirectory(core)
 add_subdirectory(firmware)
 if(LM_AVR)
   add_subdirectory(hal)
+  add_subdirectory(arduino)  # after every target linemaster links
   include(toolchain/optiboot.cmake OPTIONAL)
   add_subdirectory(tests/avr)
 else()

@@ -10,7 +10,8 @@ googletest libgtest-dev
 libcli11-dev nlohmann-json3-dev
 python3 python3-matplotlib
 parallel
-arduino-core-avr"
+arduino-core-avr arduino-builder
+clang-14 libclang-rt-14-dev"
 
 missing=""
 for p in $PACKAGES; do

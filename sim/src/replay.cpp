@@ -1,6 +1,6 @@
-#include <algorithm>
 #include "sim/replay.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -9,6 +9,7 @@
 #include "sim/board.h"
 #include "sim/error.h"
 #include "sim/parts/ir_sensors.h"
+#include "sim/trace_plan.h"
 #include "sim/vcd.h"
 
 namespace lmsim {
@@ -114,32 +115,31 @@ ReplayResult replay_waveform(const Waveform& w, const ReplayOptions& opt) {
 
 TraceReplay replay_trace(const TelemetryLog& log, const std::string& name, const ReplayOptions& opt) {
   TraceReplay tr;
-  if (log.rows.empty()) throw SimError(name + ": the trace has a header but no telemetry rows");
-  const uint32_t period = log.params.count("tick_ms") ? static_cast<uint32_t>(std::stoul(log.params.at("tick_ms"))) : 50;
-  const bool burst = !log.params.count("samples") || log.params.at("samples") != "1";
+  const TracePlan plan = plan_trace(log, name);  // throws on what cannot be replayed, before the simulator starts
+  tr.warnings = plan.warnings;
+  tr.gaps = plan.gaps;
+  tr.dropped = plan.dropped;
+  const uint32_t period = plan.tick_ms;
+  const bool burst = plan.burst;
 
-  // Recorded row k is fed to simulated tick j_k = (R_k - R_0) / P + 2 after the
+  // Recorded row k is fed to simulated tick j_k = tick_of[k] + 2 after the
   // first observed tick F0 (tick F0 + P pings for row 0, F0 + 2P samples it).
   double f0_ms = 0;
-  std::vector<uint32_t> tick_of(log.rows.size());
-  for (size_t k = 0; k < log.rows.size(); ++k) tick_of[k] = (log.rows[k].t_ms - log.rows[0].t_ms) / period + 2;
+  std::vector<uint32_t> tick_of(plan.tick_of);
+  for (uint32_t& t : tick_of) t += 2;
   bool armed = false;
-  // Every echo the log reports, in order, with the tick of the row reporting it.
-  // Pings are sequential, so each ping takes the next echo reported after it
-  // started (with ping_ms > tick_ms, some rows report none: "-").
-  struct Reported {
-    uint32_t tick;
-    EchoField echo;
-  };
-  std::vector<Reported> reported;
-  for (size_t k = 0; k < log.rows.size(); ++k)
-    for (const EchoField& e : log.rows[k].echoes) reported.push_back({tick_of[k], e});
+  // Every echo the log reports, in order, with the tick of the row reporting it
+  // (plan.echoes, ticks shifted as tick_of). Pings are sequential, so each
+  // ping takes the next echo reported after it started (with ping_ms >
+  // tick_ms, some rows report none: "-").
+  std::vector<ReportedEcho> reported(plan.echoes);
+  for (ReportedEcho& e : reported) e.tick += 2;
   size_t next_echo = 0;
   const bool distances = std::any_of(reported.begin(), reported.end(),
-                                     [](const Reported& e) { return e.echo.kind == EchoField::Kind::Width; });
+                                     [](const ReportedEcho& e) { return e.echo.kind == EchoField::Kind::Width; });
   // A ping's echo is reported within ping_ms of the tick it started in; an echo
   // reported later belongs to a later ping (this one's row was not recorded).
-  const uint32_t ping_ms = log.params.count("ping_ms") ? static_cast<uint32_t>(std::stoul(log.params.at("ping_ms"))) : period;
+  const uint32_t ping_ms = plan.ping_ms;
   const uint32_t reach_ticks = 1 + (ping_ms + period - 1) / period;
   if (distances && ping_ms != period)
     tr.warnings.push_back("ping_ms=" + std::to_string(ping_ms) + " is not tick_ms=" + std::to_string(period) +
@@ -178,12 +178,27 @@ TraceReplay replay_trace(const TelemetryLog& log, const std::string& name, const
   b.boot();
 
   for (const std::string& key : log.param_order) {
-    const std::string reply = b.command("set " + key + " " + log.params.at(key));
-    if (reply.rfind("OK", 0) != 0) tr.warnings.push_back("parameter " + key + "=" + log.params.at(key) + ": " + reply);
+    const std::string& value = log.params.at(key);
+    const std::string reply = b.command("set " + key + " " + value);
+    if (reply.rfind("OK", 0) == 0) continue;
+    // The schedule rests on these two: a firmware that refuses them cannot replay the log.
+    if (key == "tick_ms" || key == "samples")
+      throw file_error(name, log.param_lines.at(key), 0, "# " + key + "=" + value + ": the firmware refuses it: " + reply);
+    tr.warnings.push_back("line " + std::to_string(log.param_lines.at(key)) + ": parameter " + key + "=" + value +
+                          ": " + reply);
+  }
+  if (plan.tick_from_rows) {  // the rows' own period, or nothing lines up
+    const std::string reply = b.command("set tick_ms " + std::to_string(period));
+    if (reply.rfind("OK", 0) != 0)
+      throw SimError(name + ": rows " + std::to_string(period) + " ms apart and no '# tick_ms=': the firmware refuses "
+                     "that tick period: " + reply);
   }
   b.start_streaming();
   const size_t first = b.telemetry().size();
-  while (b.telemetry().size() == first) b.run_ms(1);
+  for (double waited_ms = 0; b.telemetry().size() == first; waited_ms += 1) {
+    if (waited_ms > 2.0 * period + 1000) throw SimError(name + ": the firmware streamed no telemetry row to replay against");
+    b.run_ms(1);
+  }
   f0_ms = b.telemetry()[first].row.t_ms;
   armed = true;
 

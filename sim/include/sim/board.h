@@ -26,6 +26,7 @@
 #include "sim/mcu.h"
 #include "sim/parts/busy_pin.h"
 #include "sim/parts/button.h"
+#include "sim/wiring.h"
 #include "sim/parts/hcsr04.h"
 #include "sim/parts/ir_sensors.h"
 #include "sim/parts/l298n.h"
@@ -52,8 +53,13 @@ class Board {
   Board& operator=(const Board&) = delete;
 
   void run_ms(double ms) { mcu.run_for_us(static_cast<uint64_t>(ms * 1000)); }
-  // Runs until the firmware has printed its boot lines (throws after timeout).
+  // Runs until the firmware has printed its boot lines, "# LineMaster ..."
+  // then "# eeprom: ..." (throws after timeout). Nothing may be written to it
+  // before: on a Nano, Optiboot reads whatever arrives in its first second as
+  // programming commands; command() and start_streaming() wait for the banner
+  // themselves, also after a reset.
   void boot(double timeout_ms = 500);
+  bool booted() const { return banner_resets_ == mcu.resets(); }  // the banner since the last reset
   // Sends a line and runs until a line starting "OK" or "ERR" arrives; returns
   // it (throws SimError on timeout).
   std::string command(const std::string& line, double timeout_ms = 3000);
@@ -85,16 +91,15 @@ class Board {
   bool wait_for_line(const std::function<bool(const std::string&)>& match, double timeout_ms, size_t from,
                      std::string* line);
   void wire();
-  void connect(avr_irq_t* from, avr_irq_t* to);
   void on_line(const SerialLine& l);
-  static void hold_button_level(avr_irq_t* irq, uint32_t value, void* self);
 
-  std::vector<std::pair<avr_irq_t*, avr_irq_t*>> wires_;
+  Wiring wiring_;  // after the parts: destroyed first
   TelemetryLayout layout_;
   std::string header_error_;  // the last header lacked a column: why
   std::vector<TimedRow> rows_;
   std::function<void(const TimedRow&)> on_row_;
   bool keep_rows_ = true;
+  int banner_resets_ = -1;  // mcu.resets() when "# eeprom:" last came
 };
 
 }  // namespace lmsim
