@@ -39,14 +39,19 @@ class Run {
  public:
   explicit Run(const TwinOptions& opt);
   TwinResult go();
+  Calibrated calibrate();
 
  private:
+  std::vector<std::string> commands(const RunConfig& cfg) const;  // what to send before `go`
+  void send(const RunConfig& cfg, const std::string& command);     // throws unless OK
   void physics();
   void camera();
   void arm_timers();
   void on_row(const TimedRow& r);
   void calibrate_sensors();
   void calibrate_on_mat();
+  void boot();
+  void prepare(const RunConfig& cfg, const std::vector<std::string>& commands);  // the procedure
   Pose placed(const world::Track& t, double s_cm, bool at_start);
   bool on_curve(double s_cm) const;
   double ir_level_mv(const world::Tcrt5000& s, double black_fraction, std::mt19937& rng) const;
@@ -87,6 +92,7 @@ Run::Run(const TwinOptions& opt)
       rng_motor_(opt.seed * 4 + 1),
       rng_ir_(opt.seed * 4 + 2),
       rng_sonar_(opt.seed * 4 + 3) {
+  world::apply(opt.robot, wp_);
   if (opt.randomize) wp_.randomize(rng_world_);
   wp_.ir.ambient_mv = opt.ambient_mv;
   if (opt.tweak_world) opt.tweak_world(wp_);
@@ -280,21 +286,35 @@ void Run::calibrate_on_mat() {
   board_->run_ms(200);
 }
 
-TwinResult Run::go() {
-  const auto wall0 = std::chrono::steady_clock::now();
-  res_.track = track_.name();
-  res_.track_length_cm = track_.length_cm();
+// Boots; a robot calibrated before finds its saved record in EEPROM.
+void Run::boot() {
+  if (!opt_.eeprom.empty()) board_->mcu.set_eeprom(opt_.eeprom);
+  const size_t from = board_->uart.lines().size();
   board_->boot();
-  const RunConfig cfg = load_run_config(opt_.config);
-  res_.config = cfg.name;
-  std::vector<std::string> commands = cfg.commands;
+  if (opt_.eeprom.empty()) return;
+  const std::vector<SerialLine>& lines = board_->uart.lines();
+  for (size_t i = from; i < lines.size(); ++i)
+    if (lines[i].text.rfind("# eeprom:", 0) == 0 && lines[i].text.rfind("# eeprom: ok", 0) != 0)
+      throw SimError("the firmware did not load the saved calibration: " + lines[i].text);
+}
+
+// The configuration's commands (not for a robot booted from its saved record:
+// that has them), then base_pwm, controller and the extra commands.
+std::vector<std::string> Run::commands(const RunConfig& cfg) const {
+  std::vector<std::string> commands = opt_.eeprom.empty() ? cfg.commands : std::vector<std::string>{};
   if (opt_.base_pwm > 0) commands.push_back("set base_pwm " + std::to_string(opt_.base_pwm));
   if (!opt_.controller.empty()) commands.push_back("set controller " + opt_.controller);
   commands.insert(commands.end(), opt_.extra_commands.begin(), opt_.extra_commands.end());
-  auto send = [&](const std::string& c) {
-    const std::string reply = board_->command(c);
-    if (reply.rfind("OK", 0) != 0) throw SimError(cfg.name + ": the firmware refused '" + c + "': " + reply);
-  };
+  return commands;
+}
+
+void Run::send(const RunConfig& cfg, const std::string& c) {
+  const std::string reply = board_->command(c);
+  if (reply.rfind("OK", 0) != 0) throw SimError(cfg.name + ": the firmware refused '" + c + "': " + reply);
+}
+
+// The procedure the options (or else the configuration) name, and the commands around it.
+void Run::prepare(const RunConfig& cfg, const std::vector<std::string>& commands) {
   Procedure procedure = opt_.procedure;
   if (procedure == Procedure::FromConfig)
     procedure = cfg.procedure == "manual" ? Procedure::Manual : cfg.procedure == "none" ? Procedure::None : Procedure::Auto;
@@ -305,13 +325,44 @@ TwinResult Run::go() {
     // (an ablation) is still calibrated.
     std::vector<std::string> after;
     for (const std::string& c : commands)
-      if (is_calibration_command(c)) send(c);
+      if (is_calibration_command(c)) send(cfg, c);
       else after.push_back(c);
     calibrate_on_mat();
-    for (const std::string& c : after) send(c);
+    for (const std::string& c : after) send(cfg, c);
   } else {
-    for (const std::string& c : commands) send(c);
+    for (const std::string& c : commands) send(cfg, c);
     if (procedure == Procedure::Manual) calibrate_sensors();
+  }
+}
+
+Calibrated Run::calibrate() {
+  const auto wall0 = std::chrono::steady_clock::now();
+  boot();
+  const RunConfig cfg = load_run_config(opt_.config);
+  prepare(cfg, cfg.commands);
+  // `save` answers once the record is written (~0.3 s).
+  const std::string saved = board_->command("save", 3000);
+  if (saved.rfind("OK", 0) != 0) throw SimError("save after the calibration failed: " + saved);
+  res_.procedure_replies.push_back(saved);
+  Calibrated c;
+  c.eeprom = board_->mcu.eeprom();
+  c.procedure_replies = res_.procedure_replies;
+  c.sim_time_s = board_->mcu.time_s();
+  c.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return c;
+}
+
+TwinResult Run::go() {
+  const auto wall0 = std::chrono::steady_clock::now();
+  res_.track = track_.name();
+  res_.track_length_cm = track_.length_cm();
+  boot();
+  const RunConfig cfg = load_run_config(opt_.config);
+  res_.config = cfg.name;
+  if (opt_.eeprom.empty()) {
+    prepare(cfg, commands(cfg));
+  } else {
+    for (const std::string& c : commands(cfg)) send(cfg, c);
   }
   const std::string pwm_reply = board_->command("get base_pwm");
   const int pwm = std::atoi(pwm_reply.substr(pwm_reply.find('=') + 1).c_str());
@@ -385,6 +436,14 @@ TwinResult Run::go() {
 TwinResult run_twin(const TwinOptions& opt) {
   Run run(opt);
   return run.go();
+}
+
+Calibrated calibrate_robot(const TwinOptions& opt) {
+  TwinOptions o = opt;
+  o.eeprom.clear();
+  o.start_lateral_cm = o.start_heading_deg = 0;
+  Run run(o);
+  return run.calibrate();
 }
 
 }  // namespace lmsim::twin
