@@ -8,8 +8,8 @@ every rate is within 0..100 % (or 0..1); the report DIR.md and its figures were
 written. Sanity, on the default (tuned) configuration: PID's mean tracking error
 is below on-off's, most tracking trials complete, the FSM recognises a box at
 10 cm at least as often as one at 40 cm and ranges it at least as well (within
-the model's dropout noise), the reaction is no faster than the 3 + 2 sample
-debounce allows, the detect-to-avoid time includes the 1 s stop, and the duty
+the model's dropout noise), the reaction takes at least a tick and at most
+100 ms, the detect-to-avoid time includes the 300 ms stop, and the duty
 of the operating modes adds up to 100 %. Exit 0 when all hold.
 """
 import json
@@ -85,11 +85,15 @@ def main(lmsim, out_dir):
           f"tuned: ranging at 10 cm >= at 40 cm within 3 points ({rows[0]['detection_pct']:.1f}, {rows[3]['detection_pct']:.1f} %)")
     check(all(row["detection_pct"] >= 90 for row in rows), "tuned: >= 90 % of pings range the box at every distance")
     react = rows[0]["reaction_ms"]
-    check(react.get("n", 0) > 0 and react["mean"] >= 190, "tuned: reaction no faster than the 3 + 2 sample debounce")
+    # tuned: detect 1 + confirm 1 at a 30 ms ping: the brake a ping or so after the first near
+    # reading, no sooner than one 20 ms tick, within the 100 ms of issue 13.
+    check(react.get("n", 0) > 0 and 15 <= react["mean"] <= 100,
+          f"tuned: reaction within one tick .. 100 ms ({react.get('mean', -1):.1f} ms)")
     f = r["fsm"]["tuned"]
     check(f["reached"] >= 1, "tuned: the robot reaches the box")
     d2a = f["detect_to_avoid"]["s"]
-    check(d2a.get("n", 0) > 0 and within(d2a["mean"], 1.0, 1.4), "tuned: detect to avoid includes the 1 s stop")
+    check(d2a.get("n", 0) > 0 and within(d2a["mean"], 0.3, 0.5),
+          f"tuned: detect to avoid includes the 300 ms stop ({d2a.get('mean', -1):.2f} s)")
     sp = r["speed"]["tuned"]
     check(sp[0]["error_cm"].get("mean", 1e9) < sp[4]["error_cm"].get("mean", -1), "tuned: error at PWM 100 < at PWM 200")
     check(len(r["tune"]["points"]) > 0 and len(r["tune"]["gains"]) >= 3, "tune: a sweep and gain sets")
