@@ -156,7 +156,15 @@ TEST(ExperimentProtocol, QuickIsSmall) {
   size_t nf = 0, nq = 0;
   for (const Group& g : full.groups) nf += g.trials.size();
   for (const Group& g : quick.groups) nq += g.trials.size();
-  EXPECT_EQ(full.groups.size(), quick.groups.size());
+  // The same experiments; robustness has fewer robots, so fewer groups, in the quick one.
+  EXPECT_LE(quick.groups.size(), full.groups.size());
+  std::set<std::string> names;
+  for (const Group& g : full.groups) names.insert(g.name);
+  for (const Group& g : quick.groups) EXPECT_TRUE(names.count(g.name)) << g.name << " is not in the full protocol";
+  size_t non_robust_full = 0, non_robust_quick = 0;
+  for (const Group& g : full.groups) non_robust_full += g.name.rfind("robustness", 0) != 0;
+  for (const Group& g : quick.groups) non_robust_quick += g.name.rfind("robustness", 0) != 0;
+  EXPECT_EQ(non_robust_full, non_robust_quick);
   EXPECT_LT(nq * 8, nf);
 }
 
