@@ -80,7 +80,7 @@ void Pilot::run_auto_cal(const PilotInputs& in, PilotOutputs& out) {
       a.tick(out.left_filtered, out.right_filtered, in.left_adc, in.right_adc, in.adc_count, out.line.seen);
   if (d.follow) {
     const bool first = !was_following_;
-    if (first) {  // the levels are new: the robot is on the line, about between its sensors
+    if (first) {  // the levels are fresh: the robot is on the line, about between its sensors
       estimator_.configure(cfg_->line_mode, estimator_.calibration(), cfg_->tick_ms);
       estimator_.reset();
     }

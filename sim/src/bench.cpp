@@ -30,14 +30,6 @@ std::optional<uint32_t> status_stack_unused(const std::string& status) {
   return static_cast<uint32_t>(std::strtoul(digits, nullptr, 10));
 }
 
-// A parameter's value from `get NAME` ("OK NAME=VALUE").
-int get_int(Board& b, const std::string& name) {
-  const std::string reply = b.command("get " + name);
-  const size_t eq = reply.find('=');
-  if (reply.rfind("OK", 0) != 0 || eq == std::string::npos) throw SimError("bench: get " + name + ": " + reply);
-  return std::atoi(reply.c_str() + eq + 1);
-}
-
 }  // namespace
 
 BenchReport run_bench(const BenchOptions& opt) {
@@ -52,9 +44,9 @@ BenchReport run_bench(const BenchOptions& opt) {
   });
   b.boot();
   if (opt.ping_ms > 0) b.command("set ping_ms " + std::to_string(opt.ping_ms));
-  r.ping_ms = get_int(b, "ping_ms");
-  r.tick_ms = get_int(b, "tick_ms");
-  r.samples_to_avoid = get_int(b, "detect") + get_int(b, "confirm");
+  r.ping_ms = b.get_int("ping_ms");
+  r.tick_ms = b.get_int("tick_ms");
+  r.samples_to_avoid = b.get_int("detect") + b.get_int("confirm");
   b.ir.set_mv(kEdgeMv, kWhiteMv);
   b.command("go");
   b.run_ms(500);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <cstdlib>
+
 #include "contract/pins.h"
 #include "sim/error.h"
 
@@ -40,6 +42,13 @@ void Board::wire() {
   // RXD/TXD (D0/D1): UartLink is on USART0 itself; simavr moves bytes, not pin levels.
   ir.set_mv(700, 700);
   uart.on_line([this](const SerialLine& l) { on_line(l); });
+}
+
+int Board::get_int(const std::string& name) {
+  const std::string reply = command("get " + name);
+  const size_t eq = reply.find('=');
+  if (reply.rfind("OK", 0) != 0 || eq == std::string::npos) throw SimError("get " + name + ": " + reply);
+  return std::atoi(reply.c_str() + eq + 1);
 }
 
 void Board::on_line(const SerialLine& l) {

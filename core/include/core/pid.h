@@ -10,7 +10,7 @@
 // shifts, with no division and no float (docs/fixed-point.md has the cycles).
 // The sum is kept in 1/256 PWM, so host and AVR give identical outputs.
 //
-// The integral is kept as the I term itself (Ki T_s sum e, in PWM), so a new
+// The integral is kept as the I term itself (Ki T_s sum e, in PWM), so a changed
 // Ki does not make the output jump. Anti-windup:
 //   - the clamp |sum e T_s| <= integral_limit (paper: 50), i.e. |I| <= Ki * limit;
 //   - with conditional integration on, "the integrator may shrink but not grow"
@@ -53,8 +53,8 @@ class Pid {
 
   // Values outside Limits are clamped into them; dt_ms is clamped to 1..1000,
   // the output limit to 0..255.
-  // Safe while running: new gains cause no output bump from the integral, as
-  // the stored I term is kept, re-clamped to the new Ki * limit (Ki = 0
+  // Safe while running: changed gains cause no output bump from the integral, as
+  // the stored I term is kept, re-clamped to the changed Ki * limit (Ki = 0
   // therefore drops it).
   void configure(const PidGains& gains, uint16_t dt_ms, int32_t integral_limit_milli,
                  int16_t output_limit_pwm, bool conditional_integration);

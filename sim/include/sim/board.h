@@ -63,6 +63,8 @@ class Board {
   // Sends a line and runs until a line starting "OK" or "ERR" arrives; returns
   // it (throws SimError on timeout).
   std::string command(const std::string& line, double timeout_ms = 3000);
+  // A parameter's value from `get NAME` ("OK NAME=VALUE"); throws SimError on any other reply.
+  int get_int(const std::string& name);
   // Runs until a line starting with prefix arrives after index `from`.
   bool wait_for(const std::string& prefix, double timeout_ms, size_t from = 0, std::string* line = nullptr);
   // `stream on` and wait for the header; throws SimError when none comes or

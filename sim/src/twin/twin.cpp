@@ -364,8 +364,7 @@ TwinResult Run::go() {
   } else {
     for (const std::string& c : commands(cfg)) send(cfg, c);
   }
-  const std::string pwm_reply = board_->command("get base_pwm");
-  const int pwm = std::atoi(pwm_reply.substr(pwm_reply.find('=') + 1).c_str());
+  const int pwm = board_->get_int("base_pwm");
   board_->start_streaming();
   board_->uart.send("go");
   started_ = true;
