@@ -10,8 +10,9 @@ HEX   ?= build/avr/bin/linemaster.hex
 LMSIM := build/host/bin/lmsim
 SIM_ARGS ?= --track paper --out out/
 FUZZ_SECONDS ?= 60
+DASHBOARD_ARGS ?= --twin
 
-.PHONY: all deps avr host test sim fuzz flash arduino clean
+.PHONY: all deps avr host test sim fuzz flash arduino dashboard clean
 
 all: avr host
 
@@ -31,6 +32,11 @@ test: avr host
 
 sim: avr host
 	$(LMSIM) run $(SIM_ARGS)
+
+# The live page for tuning (docs/dashboard.md): the twin by default,
+# DASHBOARD_ARGS="--port /dev/ttyUSB0" for the robot.
+dashboard: avr host
+	$(LMSIM) dashboard $(DASHBOARD_ARGS)
 
 # Every libFuzzer harness (tests/fuzz) for FUZZ_SECONDS each; `make test` runs them briefly.
 fuzz: host

@@ -26,8 +26,11 @@ target_compile_options(lm_sim PRIVATE -O2)
 lm_add_sim(lm_sim_sanitized lm_core_sanitized)
 target_link_libraries(lm_sim_sanitized PUBLIC lm_sanitize)
 
+find_package(Threads REQUIRED)
+add_subdirectory(dashboard)
+
 add_executable(lmsim ${LM_SIM_TOOL_SOURCES})
 target_include_directories(lmsim PRIVATE tools)
-target_link_libraries(lmsim PRIVATE lm_sim CLI11::CLI11 lm_warnings)
+target_link_libraries(lmsim PRIVATE lm_sim lm_dashboard CLI11::CLI11 lm_warnings)
 target_compile_options(lmsim PRIVATE -O2)
 target_compile_definitions(lmsim PRIVATE LM_VERSION="${PROJECT_VERSION}")

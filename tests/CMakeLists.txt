@@ -14,4 +14,5 @@ add_subdirectory(core)
 add_subdirectory(firmware)
 add_subdirectory(sim)
 add_subdirectory(arduino)  # after sim: uses lmsim and LM_FIRMWARE_ELF
+add_subdirectory(dashboard)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/host.cmake)

@@ -11,7 +11,8 @@ libcli11-dev nlohmann-json3-dev
 python3 python3-matplotlib
 parallel
 arduino-core-avr arduino-builder
-clang-14 libclang-rt-14-dev"
+clang-14 libclang-rt-14-dev
+libcpp-httplib-dev chromium chromium-driver python3-selenium"
 
 missing=""
 for p in $PACKAGES; do

@@ -24,19 +24,6 @@
 namespace lmsim::cli {
 namespace {
 
-volatile sig_atomic_t g_stop = 0;
-
-void request_stop(int /*signal*/) { g_stop = 1; }
-
-void catch_stop_signals() {
-  struct sigaction sa;
-  std::memset(&sa, 0, sizeof sa);
-  sa.sa_handler = request_stop;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  sigaction(SIGHUP, &sa, nullptr);
-}
-
 // A symlink to the pty for the life of the board. It never replaces an
 // existing file: two boards given the same --link would otherwise steal each
 // other's port, so each instance needs its own path.
@@ -140,11 +127,6 @@ class BenchInput {
   bool open_ = true;
 };
 
-std::string default_bootloader() {
-  const std::string elf = default_elf();
-  const size_t slash = elf.rfind('/');
-  return (slash == std::string::npos ? std::string() : elf.substr(0, slash + 1)) + "optiboot_atmega328.hex";
-}
 
 int run(const BoardArgs& a) {
   struct stat st;
@@ -177,7 +159,7 @@ int run(const BoardArgs& a) {
   nano.run(
       [deadline, &input] {
         input.poll();
-        return !g_stop && (deadline == 0 || wall_clock_us() < deadline);
+        return !stop_requested() && (deadline == 0 || wall_clock_us() < deadline);
       },
       opt);
 

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <signal.h>
 #include <cerrno>
 #include <climits>
 #include <cstdio>
@@ -32,6 +33,12 @@ void add_elf_option(CLI::App* sub, std::string* elf) {
   sub->add_option("--elf", *elf, "firmware ELF to run (default: the AVR build's, or $LMSIM_ELF)");
 }
 
+std::string default_bootloader() {
+  const std::string elf = default_elf();
+  const size_t slash = elf.rfind('/');
+  return (slash == std::string::npos ? std::string() : elf.substr(0, slash + 1)) + "optiboot_atmega328.hex";
+}
+
 void prepare_out_dir(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -52,7 +59,24 @@ std::vector<Command> all_commands(CLI::App& app) {
   c.push_back(add_run(app));
   c.push_back(add_experiment(app));
   c.push_back(add_tune(app));
+  c.push_back(add_dashboard(app));
   return c;
 }
+
+namespace {
+volatile sig_atomic_t g_stop = 0;
+void request_stop(int /*signal*/) { g_stop = 1; }
+}  // namespace
+
+void catch_stop_signals() {
+  struct sigaction sa;
+  std::memset(&sa, 0, sizeof sa);
+  sa.sa_handler = request_stop;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGHUP, &sa, nullptr);
+}
+
+bool stop_requested() { return g_stop != 0; }
 
 }  // namespace lmsim::cli

@@ -40,6 +40,11 @@ class Run {
   explicit Run(const TwinOptions& opt);
   TwinResult go();
   Calibrated calibrate();
+  void start_live();  // boot and prepare the robot at the start, as go() does before `go` (LiveTwin)
+  void place_at_start();
+  Board& board() { return *board_; }
+  const world::Robot& robot() const { return robot_; }
+  const world::Track& track() const { return track_; }
 
  private:
   std::vector<std::string> commands(const RunConfig& cfg) const;  // what to send before `go`
@@ -280,9 +285,7 @@ void Run::calibrate_on_mat() {
   res_.procedure_replies.push_back(reply);
   if (reply.rfind("OK", 0) != 0) throw SimError("cal auto on the calibration mat failed: " + reply);
   board_->run_ms(300);  // it has stopped: let it settle before it is lifted
-  floor_ = &track_;
-  robot_.set_obstacles(&track_.obstacles());
-  robot_.reset(placed(track_, 0, true));
+  place_at_start();
   board_->run_ms(200);
 }
 
@@ -352,10 +355,8 @@ Calibrated Run::calibrate() {
   return c;
 }
 
-TwinResult Run::go() {
-  const auto wall0 = std::chrono::steady_clock::now();
-  res_.track = track_.name();
-  res_.track_length_cm = track_.length_cm();
+// Boot, then the procedure (or, booted from a saved record, only the commands).
+void Run::start_live() {
   boot();
   const RunConfig cfg = load_run_config(opt_.config);
   res_.config = cfg.name;
@@ -364,6 +365,19 @@ TwinResult Run::go() {
   } else {
     for (const std::string& c : commands(cfg)) send(cfg, c);
   }
+}
+
+void Run::place_at_start() {
+  floor_ = &track_;
+  robot_.set_obstacles(&track_.obstacles());
+  robot_.reset(placed(track_, 0, true));
+}
+
+TwinResult Run::go() {
+  const auto wall0 = std::chrono::steady_clock::now();
+  res_.track = track_.name();
+  res_.track_length_cm = track_.length_cm();
+  start_live();
   const int pwm = board_->get_int("base_pwm");
   board_->start_streaming();
   board_->uart.send("go");
@@ -444,5 +458,20 @@ Calibrated calibrate_robot(const TwinOptions& opt) {
   Run run(o);
   return run.calibrate();
 }
+
+struct LiveTwin::Impl {
+  explicit Impl(const TwinOptions& o) : opt(o), run((opt.keep_trace = false, opt)) {}
+  TwinOptions opt;  // Run keeps a reference: it lives here
+  Run run;
+};
+
+LiveTwin::LiveTwin(const TwinOptions& opt) : impl_(std::make_unique<Impl>(opt)) { impl_->run.start_live(); }
+LiveTwin::~LiveTwin() = default;
+void LiveTwin::run_ms(double ms) { impl_->run.board().run_ms(ms); }
+Board& LiveTwin::board() { return impl_->run.board(); }
+const world::Robot& LiveTwin::robot() const { return impl_->run.robot(); }
+const world::Track& LiveTwin::track() const { return impl_->run.track(); }
+double LiveTwin::time_s() const { return impl_->run.board().mcu.time_s(); }
+void LiveTwin::place_at_start() { impl_->run.place_at_start(); }
 
 }  // namespace lmsim::twin

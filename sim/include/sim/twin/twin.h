@@ -21,6 +21,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,8 +31,13 @@
 #include "sim/twin/power.h"
 #include "sim/world/robot_spec.h"
 
+namespace lmsim {
+class Board;
+}
 namespace lmsim::world {
 struct WorldParams;
+class Track;
+class Robot;
 }
 
 namespace lmsim::twin {
@@ -130,5 +136,35 @@ struct Calibrated {
   double sim_time_s = 0, wall_time_s = 0;
 };
 Calibrated calibrate_robot(const TwinOptions& opt);
+
+// The twin as a live robot for a person at a screen (lmsim dashboard): built
+// and prepared as run_twin does it (boot, the configuration's commands and
+// procedure, or the saved opt.eeprom), then standing at the start of the
+// track, its firmware waiting for commands. The caller runs it in slices and
+// types into board().uart; nothing is sent on its own (no `go`). The robot
+// can be picked up and put back at the start. Not thread-safe: one thread
+// runs, reads and commands it.
+//
+//   lmsim::twin::LiveTwin t(o);            // ~1 s: boots and calibrates
+//   t.board().uart.send("go");
+//   t.run_ms(20);  t.robot().pose() ...
+class LiveTwin {
+ public:
+  explicit LiveTwin(const TwinOptions& opt);  // throws SimError as run_twin does
+  ~LiveTwin();
+  LiveTwin(const LiveTwin&) = delete;
+  LiveTwin& operator=(const LiveTwin&) = delete;
+
+  void run_ms(double ms);
+  Board& board();
+  const world::Robot& robot() const;
+  const world::Track& track() const;
+  double time_s() const;  // simulated, since power-up
+  void place_at_start();  // lifted and put down at the start, as on the first run
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace lmsim::twin
