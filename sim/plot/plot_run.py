@@ -90,12 +90,21 @@ def main(out_dir):
             start = i
     ax.plot(t, lat, color="#1565c0", linewidth=0.8)
     ax.axhline(0, color="black", linewidth=0.5)
-    ax.set_ylim(-6, 6)
+    # The scale is the line following's: AVOID, RECOVER and SEARCH leave the
+    # line on purpose (the bypass goes ~30 cm aside); say how far, off scale.
+    following = [abs(v) for v, p in zip(lat, path) if p["state"] in ("FOLLOW", "DETECT")]
+    limit = max(6.0, 1.2 * max(following)) if following else 6.0
+    ax.set_ylim(-limit, limit)
+    away = [abs(v) for v, p in zip(lat, path) if p["state"] not in ("FOLLOW", "DETECT", "IDLE")]
+    if away and max(away) > limit:
+        ax.text(0.01, 0.04, f"off scale while avoiding or searching: up to {max(away):.0f} cm from the line",
+                transform=ax.transAxes, fontsize=7, color="#555")
     ax.set_xlabel("simulated time [s]")
     ax.set_ylabel("lateral error [cm] (+ left)")
-    ax.set_title("Lateral error of the chassis centre (240 Hz camera); bands: firmware state", fontsize=10)
+    ax.set_title("Lateral error of the chassis centre (240 Hz camera); bands: firmware state", fontsize=10,
+                 loc="left")
     ax.legend(handles=[Patch(color=STATE_COLOURS[s], alpha=0.3, label=s) for s in STATE_COLOURS if s in seen],
-              loc="upper right", fontsize=7, ncol=6)
+              loc="lower right", bbox_to_anchor=(1.0, 1.0), fontsize=7, ncol=6, frameon=False)
     ax.grid(True, linewidth=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "error.png"), dpi=110)

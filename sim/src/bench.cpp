@@ -139,8 +139,13 @@ void print_bench_table(std::ostream& out, const BenchReport& r) {
     return std::string(buf);
   };
   out << "LineMaster firmware bench (tick " << r.tick_ms << " ms, ping " << r.ping_ms << " ms)\n";
+  // The time the busy LED (D13) is high: the CPU's work in a tick, without the
+  // ~1 ms the ADC burst sleeps. `status`'s work=last/worst us spans the whole
+  // tick with hal::micros(), the burst included: about this + 1040 us.
   row("work per tick, mean / worst [cycles]", fmt("%.0f / %.0f", r.work_mean_cycles, r.work_max_cycles) +
+                                                   fmt(" = %.0f / %.0f us", r.work_mean_cycles / 16, r.work_max_cycles / 16) +
                                                    fmt("  (%.2f %% / %.2f %% of the tick)", r.load_mean_pct, r.load_max_pct));
+  row("  basis", "D13 high: CPU work, not the ADC burst's ~1040 us of sleep that status's work= includes");
   row("  with telemetry streaming [cycles]", fmt("%.0f / %.0f", r.stream_mean_cycles, r.stream_max_cycles) +
                                                  fmt("  (worst %.2f %% of the tick)", r.stream_load_max_pct));
   row("CPU awake, ISRs included [%]", fmt("%.2f (streaming %.2f)", r.awake_pct, r.stream_awake_pct));

@@ -97,6 +97,13 @@ Waveform parse_waveform(const std::string& text, const std::string& name) {
       n_cols = f.size();
       continue;
     }
+    // The serial column is optional on rows without a command: "0,1700,700,none" under a
+    // header ending in ",serial" is read as if it ended in "," (an empty command).
+    const bool serial_last = col.count("serial") && col["serial"] + 1 == n_cols;
+    if (serial_last && f.size() + 1 == n_cols) {
+      f.push_back("");
+      at.push_back(static_cast<int>(line.size()) + 1);
+    }
     if (f.size() < n_cols)
       throw file_error(name, n, static_cast<int>(line.size()) + 1,
                        "truncated line: " + std::to_string(f.size()) + " of " + std::to_string(n_cols) + " fields");

@@ -38,6 +38,21 @@ TEST(Waveform, ParsesColumnsByNameWithCommentsAndQuotes) {
   EXPECT_EQ(w.rows[1].line, 5);
 }
 
+TEST(Waveform, TheLastSerialColumnMayBeLeftOutOnARow) {
+  const lmsim::Waveform w = lmsim::parse_waveform(
+      "t_ms,ir_left_mv,ir_right_mv,distance_cm,serial\n0,1700,700,none\n500,1700,700,none,go\n900,1700,700,20,\n",
+      "w.csv");
+  ASSERT_EQ(w.rows.size(), 3u);
+  EXPECT_EQ(w.rows[0].serial, "");
+  EXPECT_EQ(w.rows[1].serial, "go");
+  EXPECT_EQ(w.rows[2].serial, "");
+  // Only serial, and only when it is the last column: two fields short is still truncated.
+  EXPECT_EQ(error_of("t_ms,ir_left_mv,ir_right_mv,distance_cm,serial\n0,1700,700\n"),
+            "w.csv:2:11: truncated line: 3 of 5 fields");
+  EXPECT_EQ(error_of("t_ms,serial,ir_left_mv,ir_right_mv,distance_cm\n0,,1700,700\n"),
+            "w.csv:2:12: truncated line: 4 of 5 fields");
+}
+
 TEST(Waveform, ZeroOrderHold) {
   const lmsim::Waveform w =
       lmsim::parse_waveform("t_ms,ir_left_mv,ir_right_mv,distance_cm\n0,1,1,none\n100,2,2,none\n100,3,3,none\n", "w");

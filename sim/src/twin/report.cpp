@@ -101,7 +101,9 @@ void print_twin_table(std::ostream& out, const TwinResult& r) {
   row("obstacles met/detected/avoided", f("%.0f / %.0f / %.0f", met, detected, avoided));
   row("line lost (entries into SEARCH)", std::to_string(r.line_lost_events));
   row("collisions", std::to_string(r.collisions));
-  row("average current [mA]", f("%.0f  -> %.1f h on 2200 mAh", r.avg_current_ma, r.battery_runtime_h));
+  // Not measured: the paper's current per mode (Table VIII) weighted by the time in each mode.
+  row("average current, modelled [mA]",
+      f("%.0f  -> %.1f h on 2200 mAh (paper's mA per mode x time in it)", r.avg_current_ma, r.battery_runtime_h));
   row("simulation", f("%.1f s simulated in %.2f s: %.1fx real time", r.sim_time_s, r.wall_time_s, r.realtime_factor));
 }
 

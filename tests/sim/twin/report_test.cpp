@@ -154,7 +154,7 @@ TEST(TwinReport, TableWordsAndRoundsEveryRow) {
       row("obstacles met/detected/avoided", "3 / 2 / 1") +
       row("line lost (entries into SEARCH)", "2") +
       row("collisions", "1") +
-      row("average current [mA]", "412  -> 5.3 h on 2200 mAh") +
+      row("average current, modelled [mA]", "412  -> 5.3 h on 2200 mAh (paper's mA per mode x time in it)") +
       row("simulation", "45.1 s simulated in 3.21 s: 14.0x real time");
   EXPECT_EQ(table_of(sample_result()), want);
 }
