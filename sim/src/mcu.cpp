@@ -164,12 +164,36 @@ avr_irq_t* Mcu::timer1_pwm_irq(lm::pins::Pin p) {
 
 void Mcu::run_until(uint64_t target) {
   while (avr_->cycle < target) {
+    if (pending_) apply_pending();
     const int state = avr_run(avr_);
     if (state == cpu_Done || state == cpu_Crashed) break;
   }
 }
 
 bool Mcu::crashed() const { return avr_->state == cpu_Crashed || avr_->state == cpu_Done; }
+
+void Mcu::reset_soon(uint8_t mcusr_flags) {
+  pending_ = true;
+  pending_reset_flags_ = mcusr_flags;
+}
+
+void Mcu::jump_soon(uint32_t byte_address) {
+  pending_ = true;
+  pending_jump_ = byte_address;
+}
+
+void Mcu::apply_pending() {
+  pending_ = false;
+  if (pending_reset_flags_) {
+    avr_reset(avr_);
+    avr_->data[kMcusr] |= pending_reset_flags_;
+  } else if (pending_jump_ >= 0) {
+    avr_->pc = static_cast<avr_flashaddr_t>(pending_jump_);
+    if (avr_->state == cpu_Sleeping) avr_->state = cpu_Running;
+  }
+  pending_reset_flags_ = 0;
+  pending_jump_ = -1;
+}
 
 void Mcu::external_reset() {
   avr_reset(avr_);

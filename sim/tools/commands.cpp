@@ -52,6 +52,7 @@ std::vector<Command> all_commands(CLI::App& app) {
   c.push_back(add_run(app));
   c.push_back(add_experiment(app));
   c.push_back(add_tune(app));
+  c.push_back(add_faults(app));
   return c;
 }
 

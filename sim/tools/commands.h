@@ -24,6 +24,7 @@ Command add_board(CLI::App& app);       // cmd_board.cpp
 Command add_run(CLI::App& app);         // cmd_run.cpp
 Command add_experiment(CLI::App& app);  // cmd_experiment.cpp
 Command add_tune(CLI::App& app);        // cmd_tune.cpp
+Command add_faults(CLI::App& app);      // cmd_faults.cpp
 
 std::vector<Command> all_commands(CLI::App& app);
 

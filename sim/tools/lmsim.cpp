@@ -5,6 +5,7 @@
 //   lmsim experiment NAME    the paper's evaluation, many trials
 //   lmsim tune               Ziegler-Nichols on the twin
 //   lmsim board              a simulated Nano on a pty, for avrdude
+//   lmsim faults             the failure-injection matrix
 // Exit status:
 //   0  done (also --help, --version; a twin run that does not finish the track is a result, not a failure)
 //   1  replay --expect-match found a decision that differs, or an experiment/tune

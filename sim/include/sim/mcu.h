@@ -59,6 +59,13 @@ class Mcu {
 
   // Like the Nano's reset line (button or DTR auto-reset): MCUSR gets EXTRF.
   void external_reset();
+  // From a cycle-timer callback (physics, a part), where simavr can neither
+  // reset nor jump: done before the next instruction. reset_soon: MCUSR gets
+  // these bits (kBrownOutFlag for a brown-out); jump_soon: the PC goes to a
+  // byte address of flash (lmsim faults hangs the firmware in its exit loop).
+  static constexpr uint8_t kExternalFlag = 1 << 1, kBrownOutFlag = 1 << 2;
+  void reset_soon(uint8_t mcusr_flags);
+  void jump_soon(uint32_t byte_address);
   int resets() const { return resets_; }
   uint8_t last_reset_flags() const { return last_reset_flags_; }
   void on_reset(std::function<void()> f) { reset_hooks_.push_back(std::move(f)); }
@@ -79,6 +86,7 @@ class Mcu {
   static void sleep_hook(avr_t* avr, uint64_t how_long);
   void install_hooks();  // both constructors, once avr_ is initialised
   void notify_reset();
+  void apply_pending();
 
   avr_t* avr_ = nullptr;
   struct ResetWatch;
@@ -87,6 +95,9 @@ class Mcu {
   uint64_t sleep_cycles_ = 0;
   int resets_ = 0;
   uint8_t last_reset_flags_ = 0;
+  bool pending_ = false;
+  uint8_t pending_reset_flags_ = 0;
+  int64_t pending_jump_ = -1;
 };
 
 // Checks that `path` is a 32-bit ELF for the AVR; throws SimError otherwise.

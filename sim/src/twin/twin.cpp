@@ -79,6 +79,7 @@ class Run {
   double last_progress_cm_ = 0;
   std::vector<double> tracking_;
   double signed_sum_ = 0;
+  WorldStep step_;  // for opt_.hooks.step
 };
 
 Run::Run(const TwinOptions& opt)
@@ -111,6 +112,7 @@ Run::Run(const TwinOptions& opt)
       r.kind = Hcsr04::Response::Kind::Distance;
       r.value = d.value();
     }
+    if (opt_.hooks.ping) opt_.hooks.ping(r);
     return r;
   });
   board_->keep_rows(false);
@@ -164,7 +166,23 @@ double Run::ir_level_mv(const world::Tcrt5000& s, double f, std::mt19937& rng) c
 }
 
 void Run::physics() {
-  robot_.step(kPhysicsDtS, board_->bridge.command(), rng_motor_);
+  WheelCommand command = board_->bridge.command();
+  if (opt_.hooks.drive) opt_.hooks.drive(command);
+  robot_.step(kPhysicsDtS, command, rng_motor_);
+  if (opt_.hooks.step) {
+    step_.t_s = board_->mcu.time_s();
+    step_.started = started_;
+    step_.state = state_;
+    step_.x_cm = robot_.pose().x_cm;
+    step_.y_cm = robot_.pose().y_cm;
+    step_.heading_rad = robot_.pose().heading_rad;
+    step_.collisions = robot_.collisions();
+    for (int i = 0; i < 2; ++i) {
+      const world::Tcrt5000& s = i == 0 ? ir_l_ : ir_r_;
+      step_.ir_white_mv[i] = s.level_mv(0);
+      step_.ir_black_mv[i] = s.level_mv(1);
+    }
+  }
   uint16_t l, r;
   if (calibrate_fraction_ >= 0) {
     l = static_cast<uint16_t>(std::lround(ir_level_mv(ir_l_, calibrate_fraction_, rng_ir_)));
@@ -172,6 +190,13 @@ void Run::physics() {
   } else {
     l = ir_l_.read_mv(*floor_, robot_.ir_sensor_position(0), rng_ir_);
     r = ir_r_.read_mv(*floor_, robot_.ir_sensor_position(1), rng_ir_);
+  }
+  if (opt_.hooks.step) {
+    step_.ir_mv[0] = l;
+    step_.ir_mv[1] = r;
+    opt_.hooks.step(*board_, step_);
+    l = step_.ir_mv[0];
+    r = step_.ir_mv[1];
   }
   board_->ir.set_mv(l, r);
 }
@@ -192,6 +217,10 @@ void Run::camera() {
   }
   const world::Track::Projection p = track_.project_near(c, s_hint_, 60);
   s_hint_ = p.s_cm;
+  if (opt_.hooks.step) {
+    step_.line_distance_cm = p.distance_cm;
+    step_.line_heading_rad = track_.point_at(p.s_cm).heading_rad;
+  }
   const double dt = 1.0 / opt_.camera_hz;
   if (started_) {
     if (p.distance_cm < 15 && p.s_cm > res_.progress_cm) res_.progress_cm = p.s_cm;
@@ -381,11 +410,15 @@ TwinResult Run::go() {
       res_.end_reason = "completed";
       break;
     }
-    if (board_->mcu.resets() > 0) {
+    if (opt_.hooks.step && step_.end) {
+      res_.end_reason = "ended by the fault hook";
+      break;
+    }
+    if (board_->mcu.resets() > 0 && !opt_.hooks.step) {
       res_.end_reason = "watchdog reset";
       break;
     }
-    if (ran_ && state_ == lm::RunState::Idle) {
+    if (ran_ && state_ == lm::RunState::Idle && !opt_.hooks.step) {
       res_.end_reason = "gave up (the firmware stopped: line not found)";
       break;
     }
@@ -406,6 +439,7 @@ TwinResult Run::go() {
       next_report += 1.0;
     }
   }
+  if (opt_.hooks.end) opt_.hooks.end(*board_);
   const double end_t = board_->mcu.time_s();
   res_.sim_time_s = end_t;
   res_.run_time_s = end_t - go_t_s_;

@@ -25,11 +25,16 @@
 #include <vector>
 
 #include "contract/states.h"
+#include "sim/parts/hcsr04.h"
 #include "sim/parts/uart_link.h"
+#include "sim/wheel_command.h"
 #include "sim/stats.h"
 #include "sim/twin/power.h"
 #include "sim/world/robot_spec.h"
 
+namespace lmsim {
+class Board;
+}
 namespace lmsim::world {
 struct WorldParams;
 }
@@ -45,6 +50,27 @@ enum class Procedure {
 };
 constexpr double kMatCm = 300;        // the calibration mat: a straight line this long...
 constexpr double kMatStartCm = 100;   // ...with the robot put down on it this far along
+
+// Failure injection (lmsim faults, sim/include/sim/faults/): what the world is
+// about to apply in one 1 ms physics step, which a hook may change.
+struct WorldStep {
+  double t_s = 0;
+  bool started = false;           // `go` was sent
+  lm::RunState state{};           // as the telemetry last reported it
+  double x_cm = 0, y_cm = 0, heading_rad = 0;  // the chassis
+  double line_distance_cm = 0;    // chassis centre to the line (the last camera frame)
+  double line_heading_rad = 0;    // the line's direction there
+  int collisions = 0;             // touches of an obstacle so far
+  uint16_t ir_mv[2] = {0, 0};     // left, right: about to go to the ADC
+  double ir_white_mv[2] = {0, 0}, ir_black_mv[2] = {0, 0};  // the sensors' nominal levels
+  bool end = false;               // set by the hook: the run ends here
+};
+struct FaultHooks {
+  std::function<void(Board&, WorldStep&)> step;    // every physics step, after the robot moved
+  std::function<void(WheelCommand&)> drive;        // every physics step: the bridge's output, before it moves the robot
+  std::function<void(Hcsr04::Response&)> ping;     // every ping's answer
+  std::function<void(Board&)> end;                 // after the run, the board still live
+};
 
 struct TwinOptions {
   std::string elf;
@@ -73,6 +99,9 @@ struct TwinOptions {
   // model parameter (sonar dropout rate, sensor noise, motor lag...).
   std::function<void(world::WorldParams&)> tweak_world;
   std::function<void(double progress_fraction, double sim_time_s)> on_progress;  // about once per simulated second
+  // Set (hooks.step): resets and the firmware's stops no longer end the run;
+  // the hook does (WorldStep::end), or the track's end, the time limit, 30 s stuck.
+  FaultHooks hooks;
 };
 
 struct Sample {  // one camera frame
