@@ -112,6 +112,10 @@ FsmOutput ObstacleFsm::step(const FsmInputs& in) {
       break;
     case State::Avoid:
       if (phase_left_ == 0) {
+        if (phase_ == AvoidPhase::Turn && cfg_->watch && near >= confirm) {
+          gave_up = GiveUp::Sonar;
+          break;
+        }
         if (phase_ != AvoidPhase::Done) begin_phase(static_cast<uint8_t>(static_cast<uint8_t>(phase_) + 1));
         if (phase_ == AvoidPhase::Done) enter(near > 0 ? State::Avoid : State::Recover);
       }

@@ -143,7 +143,9 @@ void Pilot::tick(const PilotInputs& in, PilotOutputs& out) {
       // Leaving the line on purpose (AVOID) or having lost it (SEARCH): only a
       // sensor that sees the line counts as finding it again.
       if (f.entered && (f.state == State::Search || f.state == State::Avoid)) estimator_.forget();
-      if (f.gave_up != GiveUp::None) finish(out, f.gave_up == GiveUp::LineLost ? Stop::LineLost : Stop::Obstacle);
+      if (f.gave_up == GiveUp::Sonar) out.fault = Fault::SonarNear;
+      if (f.gave_up != GiveUp::None)
+        finish(out, f.gave_up == GiveUp::LineLost ? Stop::LineLost : f.gave_up == GiveUp::Sonar ? Stop::Fault : Stop::Obstacle);
       break;
     }
   }

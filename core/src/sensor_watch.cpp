@@ -13,7 +13,7 @@ uint8_t ticks_of(uint16_t ms, uint16_t tick_ms) {
 void SensorWatch::configure(uint16_t tick_ms) { quarter_ = ticks_of(250, tick_ms); }
 
 void SensorWatch::reset() {
-  s_[0] = s_[1] = Side{0xFFFF, 0, 0, 0};
+  s_[0] = s_[1] = Side{0xFFFF, 0, 0, 0, 0, 0};
   window_ = steering_ = sonar_ = 0;
 }
 
@@ -26,6 +26,9 @@ Fault SensorWatch::side(Side& s, const uint16_t* v, uint8_t n, bool turning, uin
   const bool rail = n > 0 && (lo >= kRailHigh || hi <= kRailLow);
   s.rail = rail ? static_cast<uint8_t>(s.rail + (s.rail < 255)) : 0;
   s.noisy = static_cast<uint8_t>(((s.noisy << 1) | (n > 0 && hi - lo >= kNoisySpread)) & 0x1F);
+  const bool flat = n > 0 && lo == hi && static_cast<uint8_t>(lo) == s.last_lsb;
+  s.flat = flat ? static_cast<uint8_t>(s.flat + (s.flat < 255)) : 0;
+  s.last_lsb = static_cast<uint8_t>(lo);
   if (turning && n > 0) {
     if (lo < s.lo) s.lo = lo;
     if (hi > s.hi) s.hi = hi;
@@ -34,6 +37,7 @@ Fault SensorWatch::side(Side& s, const uint16_t* v, uint8_t n, bool turning, uin
                                              ((s.noisy >> 3) & 1) + ((s.noisy >> 4) & 1));
   if (s.rail >= quarter_) return static_cast<Fault>(static_cast<uint8_t>(Fault::LeftRail) + index);
   if (noisy >= 3) return static_cast<Fault>(static_cast<uint8_t>(Fault::LeftNoisy) + index);
+  if (s.flat >= static_cast<uint8_t>(quarter_ * 2)) return static_cast<Fault>(static_cast<uint8_t>(Fault::LeftStuck) + index);
   return Fault::None;
 }
 

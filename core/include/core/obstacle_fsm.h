@@ -18,6 +18,8 @@
 // 10  SEARCH   line seen                                          FOLLOW   reset controller
 // 11  SEARCH   search_timeout_ms elapsed (when > 0)               SEARCH   motors off, gave up (line)
 // 12  AVOID    entering it once more than avoid_tries (when > 0)  AVOID    motors off, gave up (obstacle)
+// 13  AVOID    TURN done and still near (watch on)                 AVOID    motors off, gave up (sonar): a box
+//              straight ahead is not ahead after turning away from it; a sonar stuck on a near reading is
 // Tries count AVOID entries; a clear ping while following (FOLLOW, DETECT)
 // starts the count again. (Pilot: entering AVOID or SEARCH makes the line
 // estimator forget the line, so only a sensor that sees it counts.)
@@ -49,7 +51,7 @@ enum class AvoidPhase : uint8_t { Stop = 0, Reverse, Turn, Aside, Return, Pass, 
 const char* avoid_phase_name(AvoidPhase p);
 
 // Why the supervisor stopped the robot by itself.
-enum class GiveUp : uint8_t { None = 0, LineLost, Obstacle };
+enum class GiveUp : uint8_t { None = 0, LineLost, Obstacle, Sonar };
 
 struct FsmInputs {
   bool line_seen;

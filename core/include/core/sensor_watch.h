@@ -13,6 +13,8 @@
 //                        that does neither is stuck or offset (a quiet real sensor over
 //                        a plain floor has a quiet partner; a wide line is left behind
 //                        by a turn: no fault)
+//   IR flat              every sample of 500 ms of ticks the same value: a working
+//                        sensor is never noise-free (this one is stuck, or its wire holds a level)
 //   IR noisy             the 5 samples of one tick 300 LSB or more apart, 3 ticks in 5:
 //                        the line cannot cross a sensor in the 1 ms they take
 //   steering saturated   |u| at the limit for 2 s while following: one motor stalled,
@@ -40,6 +42,7 @@ enum class Fault : uint8_t {
   LeftNoisy, RightNoisy,
   Steering,
   Sonar,
+  SonarNear,  // the obstacle stayed ahead while AVOID turned away (obstacle_fsm.h, row 13)
 };
 
 class SensorWatch {
@@ -66,6 +69,8 @@ class SensorWatch {
     uint16_t lo, hi;   // raw range over the current stuck window
     uint8_t rail;      // ticks in a row at a rail
     uint8_t noisy;     // bit history of noisy ticks (last 5)
+    uint8_t flat;      // ticks in a row whose samples all equal the last tick's
+    uint8_t last_lsb;  // low byte of the last tick's sample
   };
   Fault side(Side& s, const uint16_t* v, uint8_t n, bool turning, uint8_t index);
   Fault stuck(const Calibration& cal) const;
