@@ -486,3 +486,26 @@ TEST(ObstacleFsm, NeverEmitsPwmOutsideRange) {
 }
 
 }  // namespace
+
+// Row 13 (watch on): the obstacle still near when the turn away from it is
+// done is not a box ahead but a sonar stuck on a near reading: give up (sonar)
+// at once, beside the line, instead of a second manoeuvre from off the line.
+// The paper's timings: brake 20 + reverse 10 + turn 20 ticks, then the check.
+TEST(ObstacleFsm, Row13_StillNearAfterTheTurnGivesUpSonar) {
+  lm::Config c = lm::paper_config();
+  c.watch = 1;
+  auto fp = make_fsm(State::Avoid, c);
+  lm::FsmOutput out{};
+  EXPECT_EQ(ticks_until_giving_up(*fp, line(true, 5), &out), 51);
+  EXPECT_EQ(out.gave_up, lm::GiveUp::Sonar);
+  EXPECT_EQ(out.command, lm::kCoast);
+  EXPECT_EQ(fp->avoid_phase(), lm::AvoidPhase::Turn);
+  // Clear by the end of the turn: the manoeuvre goes on to RECOVER.
+  auto gp = make_fsm(State::Avoid, c);
+  for (int k = 0; k < 40; ++k) ASSERT_EQ(gp->step(line(false, 5)).gave_up, lm::GiveUp::None);
+  EXPECT_EQ(ticks_until_leaving(*gp, line(false, 0)), 59 - 40);
+  EXPECT_EQ(gp->state(), State::Recover);
+  // Watch off (paper): no such check, the manoeuvre runs on.
+  auto hp = make_fsm(State::Avoid);
+  for (int k = 0; k < 2000; ++k) ASSERT_EQ(hp->step(line(true, 5)).gave_up, lm::GiveUp::None);
+}

@@ -312,7 +312,7 @@ TEST(Pilot, SilentSonarIsAFault) {
 // floor's shades (white all along: the line stays lost) is stuck.
 TEST(Pilot, StuckSensorWhileSearchingIsAFault) {
   Rig rig(lm::tuned_config());
-  const uint16_t flat[5] = {80, 80, 80, 80, 80};
+  const uint16_t flat[5] = {80, 81, 80, 81, 80};  // quiet, but alive (not the flat rule's)
   const uint16_t pale[5] = {290, 290, 290, 290, 290};  // 24 % black: not the line
   lm::PilotOutputs out{};
   int k = 0;
@@ -322,11 +322,28 @@ TEST(Pilot, StuckSensorWhileSearchingIsAFault) {
   EXPECT_EQ(k, 15 + 26 + 47);  // SEARCH entered on tick 41 turns from then: the 48th turning tick
 }
 
+// A sonar stuck on a near reading (150 mm whatever the robot does): the
+// first AVOID turns away (brake 15, reverse 16, turn 50 ticks) and, the
+// obstacle still "ahead", stops with a fault (obstacle_fsm.h, row 13).
+TEST(Pilot, NearReadingAfterTurningAwayIsASonarFault) {
+  Rig rig(lm::tuned_config());
+  lm::PilotOutputs out{};
+  // DETECT on tick 1; AVOID from tick 2 (its first brake tick) to 82; seen on 83.
+  EXPECT_EQ(rig.ticks_until_stopped(340, 100, {echo_mm(150)}, &out), 1 + 15 + 16 + 50 + 1);
+  EXPECT_EQ(out.stopped, Stop::Fault);
+  EXPECT_EQ(out.fault, lm::Fault::SonarNear);
+  EXPECT_EQ(out.command, lm::kCoast);
+  EXPECT_FALSE(rig.pilot.running());
+}
+
 // An obstacle that stays: AVOID twice (tuned avoid_tries 2), and the third
 // entry stops the pilot (Stop::Obstacle). The tuned manoeuvre on the nominal
-// robot is 279 ticks (obstacle_fsm_test.cpp, TunedManoeuvrePhaseTicks).
+// robot is 279 ticks (obstacle_fsm_test.cpp, TunedManoeuvrePhaseTicks). With
+// the watch off: a constant echo is otherwise a sonar fault (test above).
 TEST(Pilot, AvoidGivesUpAfterTries) {
-  Rig rig(lm::tuned_config());
+  lm::Config c = lm::tuned_config();
+  c.watch = 0;
+  Rig rig(c);
   lm::PilotOutputs out{};
   // DETECT on tick 1, AVOID on tick 2, then two manoeuvres.
   EXPECT_EQ(rig.ticks_until_stopped(340, 100, {echo_mm(150)}, &out), 2 + 2 * 279);

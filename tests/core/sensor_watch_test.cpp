@@ -91,8 +91,7 @@ TEST(SensorWatch, RailNeedsEverySampleAndEveryTick) {
   for (int k = 0; k < 11; ++k) ASSERT_EQ(w.tick(rail), Fault::None);
   EXPECT_EQ(w.tick(live()), Fault::None);  // one tick off the rail starts the count again
   EXPECT_EQ(w.ticks_until_fault(rail, &f), 12);
-  Tick six = live();
-  fill(six.left, 6);
+  Tick six = live(8);  // 6..10
   EXPECT_EQ(Watch().ticks_until_fault(six, &f, 200), -1);  // 6 is not the rail
 }
 
@@ -138,8 +137,7 @@ TEST(SensorWatch, BlackAllAlongATurnIsStuck) {
   }
   // Its threshold, from the calibration: 475 is black at the default levels...
   Watch at;
-  Tick t = live(150, 150);
-  fill(t.left, 475);
+  Tick t = live(477, 150);  // 475..479: a live sensor (not flat)
   t.turning = true;
   Fault f = Fault::None;
   EXPECT_EQ(at.ticks_until_fault(t, &f), 48);
@@ -152,7 +150,7 @@ TEST(SensorWatch, BlackAllAlongATurnIsStuck) {
 TEST(SensorWatch, NotStuckWhenNotTurningOrWhenMoving) {
   Fault f = Fault::None;
   Tick still = live();
-  fill(still.left, 400);
+  for (int i = 0; i < 5; ++i) still.left[i] = static_cast<uint16_t>(400 + (i % 2));  // 1 LSB: quiet, not flat
   still.turning = false;  // a robot driving straight over uniform floor
   Watch straight;
   for (int k = 0; k < 1000; ++k) {
@@ -160,8 +158,9 @@ TEST(SensorWatch, NotStuckWhenNotTurningOrWhenMoving) {
     ASSERT_EQ(straight.tick(still), Fault::None) << k;
   }
   // Both quiet while turning: a plain floor, no fault.
-  Tick quiet = live();
-  fill(quiet.left, 400);
+  Tick quiet = still;
+  fill(quiet.right, 300);
+  quiet.right[2] = 301;
   quiet.turning = true;
   EXPECT_EQ(Watch().ticks_until_fault(quiet, &f, 1000), -1);
   // 2 LSB apart while the partner swings: not stuck.
@@ -329,3 +328,28 @@ TEST(SensorWatch, NoSamplesNoSensorFault) {
 }
 
 }  // namespace
+
+// IR flat: a sensor whose every sample holds one value for 500 ms (24 ticks
+// of 20 ms after the first) is stuck, turning or not; a real one is never
+// noise-free. One LSB of change between ticks is a live sensor.
+TEST(SensorWatch, FlatSensorIsStuck) {
+  Watch w;
+  Fault f = Fault::None;
+  Tick t = live(300, 300);
+  fill(t.left, 700);  // held, away from both rails
+  EXPECT_EQ(w.ticks_until_fault(t, &f), 25);
+  EXPECT_EQ(f, Fault::LeftStuck);
+  Watch r;
+  Tick u = live(300, 300);
+  fill(u.right, 40);
+  EXPECT_EQ(r.ticks_until_fault(u, &f), 25);
+  EXPECT_EQ(f, Fault::RightStuck);
+}
+
+TEST(SensorWatch, SensorChangingByOneLsbIsNotFlat) {
+  Watch w;
+  Tick a = live(300, 300), b = live(300, 300);
+  fill(a.left, 700);
+  fill(b.left, 701);
+  for (int k = 0; k < 500; ++k) ASSERT_EQ(w.tick(k % 2 ? a : b), Fault::None) << k;
+}
