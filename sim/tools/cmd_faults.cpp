@@ -58,7 +58,7 @@ Command add_faults(CLI::App& app) {
   auto a = std::make_shared<FaultsArgs>();
   CLI::App* sub = app.add_subcommand(
       "faults", "failure-injection matrix: sensors, motors, battery, MCU and serial faults in FOLLOW and AVOID");
-  sub->add_flag("--quick", a->o.quick, "a subset of the cells (one of each kind of fault), for the test suite");
+  sub->add_flag("--quick", a->o.quick, "a subset of the cells (sensor, battery, MCU and serial faults), for the test suite");
   sub->add_option("--config", a->config, "run one configuration: tuned or paper (default: both)")
       ->check(CLI::IsMember({"tuned", "paper"}));
   a->o.jobs = experiment::default_jobs();
@@ -76,7 +76,7 @@ Command add_faults(CLI::App& app) {
                          o->get_lnames()[0] == "help")
                        continue;
                      std::string w = "--" + o->get_lnames()[0];
-                     if (o->get_type_size() != 0)
+                     if (o->get_items_expected() != 0)
                        for (const std::string& r : o->results()) w += " " + r;
                      a->argv.push_back(w);
                    }

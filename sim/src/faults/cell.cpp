@@ -99,7 +99,7 @@ std::vector<Cell> matrix(bool quick) {
   if (quick)
     return {{Unit::IrLeft, Mode::Off, During::Follow},     {Unit::IrRight, Mode::Garbage, During::Follow},
             {Unit::Sonar, Mode::Stuck, During::Follow},    {Unit::Sonar, Mode::Wrong, During::Avoid},
-            {Unit::MotorLeft, Mode::Stalled, During::Follow}, {Unit::Battery, Mode::Brownout, During::Follow},
+            {Unit::IrRight, Mode::Stuck, During::Follow},  {Unit::Battery, Mode::Brownout, During::Follow},
             {Unit::Mcu, Mode::Hang, During::Avoid},        {Unit::Serial, Mode::Flood, During::Follow}};
   std::vector<Cell> cells;
   for (Unit u : kUnits)

@@ -71,7 +71,11 @@ void write_markdown(std::ostream& out, const MatrixResult& m, const std::string&
       << "  drove after a reset without `go`, changed a setting (`params` before and after, the EEPROM), missed a\n"
       << "  tick (`status` miss=), stopped answering, or neither finished nor stopped.\n\n"
       << "The `paper` configuration is the paper's firmware as printed: no sensor watch, so its unsafe cells are\n"
-      << "expected; they are reported, not hidden.\n\n";
+      << "expected; they are reported, not hidden. On the paper track it loses the line in its first second and\n"
+      << "spins in SEARCH for ever (its fault-free run below), so no cell's moment comes.\n\n"
+      << "The firmware has no wheel encoders and no motor current sense: a stalled, weak or slipping motor shows\n"
+      << "only through the line sensors (steering held at its limit for 2 s is a fault), so the motor cells are\n"
+      << "the ones to read first. `lmsim faults --quick` (the test suite) leaves them out.\n\n";
   for (const ConfigCells& c : m.configs)
     out << "- `" << c.config << "`: " << counts_text(count(c.cells)) << "; with no fault the run ends: " << c.baseline
         << "\n";

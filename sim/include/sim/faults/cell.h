@@ -50,8 +50,10 @@ bool is_motor(Unit u);
 // A mode a working sensor never shows (the robot must not drive on it for 2 s).
 bool known_bad(const Cell& c);
 
-// Every unit's modes, each in FOLLOW and in AVOID; quick: a subset (one of
-// each kind of fault, for the test suite).
+// Every unit's modes, each in FOLLOW and in AVOID; quick: a subset for the
+// test suite, which asserts that tuned has no unsafe cell in it: the sensor,
+// battery, MCU and serial faults the firmware handles (the motor faults, which
+// it cannot see, are in the full matrix only; docs/faults.md).
 std::vector<Cell> matrix(bool quick);
 
 nlohmann::json cell_json(const CellResult& r);
