@@ -75,6 +75,7 @@ PtyBoard::PtyBoard(const std::string& bootloader_hex)
   mcu.set_reset_vector(kBootStart);
   wiring_.sensors(ir, sonar, button);  // D8 released: the button's line is high
   ir.set_mv(700, 700);
+  ir.set_adc_noise(true);  // a bench reads a steady input +-1 LSB, as a real ADC does
 }
 
 const avr_t* PtyBoard::core() const { return const_cast<Mcu&>(mcu).avr(); }  // Mcu has no const avr()

@@ -48,9 +48,14 @@ class AppFixture : public ::testing::Test {
     return fake.tx;
   }
 
+  static uint16_t up(uint16_t v) { return v < 1023 ? static_cast<uint16_t>(v + 1) : v; }
+  static uint16_t down(uint16_t v) { return v > 0 ? static_cast<uint16_t>(v - 1) : v; }
+
   lm::MotorCommand tick_once(uint16_t l, uint16_t r, const std::vector<lm::EchoSample>& echoes = {}) {
-    const uint16_t ls[5] = {l, l, l, l, l};
-    const uint16_t rs[5] = {r, r, r, r, r};
+    // +-1 LSB around the level, as a real ADC reads a steady input (the sensor
+    // watch takes a perfectly flat sensor for a stuck one); the median is the level.
+    const uint16_t ls[5] = {l, up(l), l, down(l), l};
+    const uint16_t rs[5] = {r, up(r), r, down(r), r};
     fake.adc[0] = l;
     fake.adc[1] = r;
     now_ += app.tick_ms();

@@ -124,7 +124,9 @@ TEST_F(AppTest, ASensorAtTheRailStopsTheRobotWithAFaultNote) {
   EXPECT_EQ(fake.motors, lm::kCoast);
 }
 
-TEST_F(AppTest, AnObstacleThatStaysEndsAfterTwoTries) {
+// A sonar that reads the same near distance while AVOID turns away from it
+// is stuck (a box does not follow the robot round): stopped with a fault.
+TEST_F(AppTest, ANearReadingThatTurnsWithTheRobotIsAStuckSonar) {
   boot();
   cmd("go");
   const lm::EchoSample near{lm::EchoStatus::Ok, 600};  // ~10 cm
@@ -136,7 +138,7 @@ TEST_F(AppTest, AnObstacleThatStaysEndsAfterTwoTries) {
     out += fake.tx;
   }
   EXPECT_FALSE(app.pilot().running());
-  EXPECT_EQ(out, "# fault: obstacle still ahead after 2 tries, stopped\r\n");
+  EXPECT_EQ(out, "# fault: sonar stuck near (still ahead after turning away), stopped\r\n");
 }
 
 TEST_F(AppTest, CalAutoMeasuresTheTurntable) {

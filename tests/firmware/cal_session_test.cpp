@@ -15,7 +15,7 @@ class CalSessionTest : public lm_test::AppFixture {};
 TEST_F(CalSessionTest, VerifiedAndApplied) {
   boot();
   EXPECT_EQ(cmd("cal white"), "");  // reply when the samples are in
-  EXPECT_EQ(ticks(10, 120, 130), "OK cal white l=120 sd=0.0 r=130 sd=0.0\r\n");
+  EXPECT_EQ(ticks(10, 120, 130), "OK cal white l=120 sd=0.6 r=130 sd=0.6\r\n");  // the fixture's +-1 LSB
   cmd("cal black");
   EXPECT_EQ(ticks(10, 820, 790), "OK cal verified l=120/820/470 r=130/790/460 (save to keep)\r\n");
   EXPECT_EQ(lm::threshold(app.settings().cal.left), 470);

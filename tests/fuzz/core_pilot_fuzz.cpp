@@ -65,7 +65,7 @@ void check(const lm::PilotOutputs& o) {
   within("state", static_cast<long>(o.state), 0, lm::kStateCount - 1);
   within("shown state", static_cast<long>(o.shown), 0, lm::kRunStateCount - 1);
   within("stop reason", static_cast<long>(o.stopped), 0, static_cast<long>(lm::Stop::TuneFailed));
-  within("fault", static_cast<long>(o.fault), 0, static_cast<long>(lm::Fault::Sonar));
+  within("fault", static_cast<long>(o.fault), 0, static_cast<long>(lm::Fault::SonarNear));
   within("range status", static_cast<long>(o.range.status), 0, static_cast<long>(lm::RangeStatus::Fault));
   if (o.range.status == lm::RangeStatus::Ok) within("distance", o.range.distance_mm, 20, 4000);
   within("left filtered", o.left_filtered, 0, 1023);

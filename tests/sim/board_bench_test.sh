@@ -65,6 +65,12 @@ read_until "OK state=*" 5 || fail "no status"
 tail -1 "$tmp/serial.log" | grep -q "state=FOLLOW" && fail "an obstacle at 10 cm was not seen: $(tail -1 "$tmp/serial.log")"
 echo "distance 10: $(tail -1 "$tmp/serial.log")"
 echo "distance none" >&4
+# On the bench the box never leaves the sonar while the robot turns away:
+# the firmware calls that a stuck sonar and stops (docs/faults.md). Go again.
+grep -q "# fault: sonar stuck near" "$tmp/serial.log" && echo "distance 10 held: $(grep '# fault' "$tmp/serial.log" | tail -1)"
+sleep 0.2
+say "go"
+read_until "OK go*" 5 || fail "no reply to go after the obstacle"
 echo "button down" >&4
 read_until "# button: stop*" 5 || fail "'button down' on stdin did not stop the robot"
 echo "button up" >&4

@@ -31,6 +31,7 @@ class FirmwareTest : public ::testing::Test {
     board.bridge.on_change([this](uint64_t cycle, const lmsim::WheelCommand& c) {
       changes.push_back({static_cast<double>(cycle) / 16000.0, c});
     });
+    board.ir.set_adc_noise(true);  // held levels read +-1 LSB, as on a real ADC: never perfectly flat
     board.boot();
   }
 
@@ -159,7 +160,7 @@ TEST_F(FirmwareTest, LineLostForMoreThanTenSamplesSearchesAtPwm100) {
 
 TEST_F(FirmwareTest, CalibrationOverSerialSurvivesAReset) {
   board.ir.set_mv(600, 650);
-  EXPECT_EQ(board.command("cal white"), "OK cal white l=122 sd=0.0 r=132 sd=0.0");
+  EXPECT_EQ(board.command("cal white"), "OK cal white l=122 sd=0.8 r=132 sd=1.2");  // the ADC's +-1 LSB (+2 near a count's edge)
   board.ir.set_mv(4000, 3800);
   EXPECT_EQ(board.command("cal black"), "OK cal verified l=122/818/470 r=132/777/454 (save to keep)");
   const std::string saved = board.command("save");
