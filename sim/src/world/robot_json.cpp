@@ -13,7 +13,6 @@ namespace {
 using nlohmann::json;
 using ojson = nlohmann::ordered_json;
 
-const char* const kSide[2] = {"left", "right"};
 
 std::string show(const json& v) {
   std::string s = v.dump(-1, ' ', false, json::error_handler_t::replace);
@@ -57,10 +56,10 @@ class Reader {
     }
     if (!it->is_object()) wrong(key, "a number or {\"left\": .., \"right\": ..}", *it);
     for (auto s = it->begin(); s != it->end(); ++s)
-      if (s.key() != kSide[0] && s.key() != kSide[1])
+      if (s.key() != kSideName[0] && s.key() != kSideName[1])
         fail(std::string(key) + "." + s.key(), "unknown key (expected left, right)");
     for (int s = 0; s < 2; ++s)
-      if (const auto v = it->find(kSide[s]); v != it->end()) out[s] = number(*v, std::string(key) + "." + kSide[s]);
+      if (const auto v = it->find(kSideName[s]); v != it->end()) out[s] = number(*v, std::string(key) + "." + kSideName[s]);
   }
 
  private:
@@ -92,7 +91,7 @@ bool is_key(const std::string& k) {
 
 ojson sides_json(const std::array<double, 2>& v, bool always_object) {
   if (!always_object && v[0] == v[1]) return v[0];
-  return ojson{{kSide[0], v[0]}, {kSide[1], v[1]}};
+  return ojson{{kSideName[0], v[0]}, {kSideName[1], v[1]}};
 }
 
 }  // namespace

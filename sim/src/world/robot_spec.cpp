@@ -13,7 +13,6 @@
 namespace lmsim::world {
 namespace {
 
-const char* const kSide[2] = {"left", "right"};
 
 // A closed or open end of a range, for the message: "(0, 50]".
 struct Range {
@@ -57,7 +56,7 @@ void validate(const RobotSpec& r, const std::string& source) {
   check(source, "sensor_spacing_cm", r.sensor_spacing_cm, positive(20));
   check(source, "sonar_ahead_cm", r.sonar_ahead_cm, closed(0, 50));
   check(source, "sonar_offset_cm", r.sonar_offset_cm, closed(-25, 25));
-  for (int s = 0; s < 2; ++s) check(source, std::string("motor_gain.") + kSide[s], r.motor_gain[s], positive(5));
+  for (int s = 0; s < 2; ++s) check(source, std::string("motor_gain.") + kSideName[s], r.motor_gain[s], positive(5));
   check(source, "bridge_drop_v", r.bridge_drop_v, closed(0, 10));
   check(source, "dead_band_v", r.dead_band_v, closed(0, 10));
   check(source, "battery_v", r.battery_v, positive(30));
@@ -67,11 +66,11 @@ void validate(const RobotSpec& r, const std::string& source) {
                    format_number(r.bridge_drop_v + r.dead_band_v) + " V)");
   check(source, "motor_lag_s", r.motor_lag_s, positive(2));
   for (int s = 0; s < 2; ++s) {
-    check(source, std::string("ir_white_mv.") + kSide[s], r.ir_white_mv[s], closed(0, 5000));
-    check(source, std::string("ir_black_mv.") + kSide[s], r.ir_black_mv[s], closed(0, 5000));
+    check(source, std::string("ir_white_mv.") + kSideName[s], r.ir_white_mv[s], closed(0, 5000));
+    check(source, std::string("ir_black_mv.") + kSideName[s], r.ir_black_mv[s], closed(0, 5000));
     // The paper's polarity: the output is higher over the tape (S = 1 when V > V_th).
     if (!(r.ir_black_mv[s] > r.ir_white_mv[s]))
-      throw SimError(source + ": ir_black_mv." + kSide[s] + ": expected a number above ir_white_mv." + kSide[s] +
+      throw SimError(source + ": ir_black_mv." + kSideName[s] + ": expected a number above ir_white_mv." + kSideName[s] +
                      " (" + format_number(r.ir_white_mv[s]) + "; black tape reads higher), got " +
                      format_number(r.ir_black_mv[s]));
   }

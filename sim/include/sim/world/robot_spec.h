@@ -28,6 +28,9 @@
 
 namespace lmsim::world {
 
+// The two keys of a per-side value (motor_gain, ir_white_mv, ...), left first.
+inline constexpr const char* kSideName[2] = {"left", "right"};
+
 struct WorldParams;
 
 struct RobotSpec {
