@@ -89,6 +89,7 @@ Command add_run(CLI::App& app) {
   sub->add_option("--seed", a->opt.seed, "noise seed (same seed, same run)")->capture_default_str();
   sub->add_flag("--randomize", a->opt.randomize,
                 "draw sensor levels, motor spread and start pose from the seed, around the robot's own values");
+  sub->add_option("--laps", a->opt.laps, "laps of a closed track (oval), each reported")->check(CLI::Range(1, 100000));
   sub->add_option("--max-time-s", a->opt.max_time_s, "stop after this much simulated time (default: automatic)")
       ->check(CLI::Range(0.0, 36000.0));
   sub->add_option("--start-offset-cm", a->opt.start_lateral_cm, "start this far left (+) or right (-) of the line")

@@ -61,6 +61,7 @@ std::vector<Command> all_commands(CLI::App& app) {
   c.push_back(add_tune(app));
   c.push_back(add_dashboard(app));
   c.push_back(add_faults(app));
+  c.push_back(add_soak(app));
   return c;
 }
 

@@ -28,6 +28,7 @@ Command add_experiment(CLI::App& app);  // cmd_experiment.cpp
 Command add_tune(CLI::App& app);        // cmd_tune.cpp
 Command add_dashboard(CLI::App& app);   // cmd_dashboard.cpp
 Command add_faults(CLI::App& app);      // cmd_faults.cpp
+Command add_soak(CLI::App& app);        // cmd_soak.cpp
 
 std::vector<Command> all_commands(CLI::App& app);
 

@@ -6,10 +6,12 @@
 //   lmsim tune               Ziegler-Nichols on the twin
 //   lmsim board              a simulated Nano on a pty, for avrdude
 //   lmsim faults             the failure-injection matrix
+//   lmsim soak               an hour of laps on a closed track, checked
+//   lmsim dashboard          a live page in the browser for tuning a robot
 // Exit status:
 //   0  done (also --help, --version; a twin run that does not finish the track is a result, not a failure)
-//   1  replay --expect-match found a decision that differs, or an experiment/tune
-//      session had trials that could not run
+//   1  replay --expect-match found a decision that differs, an experiment/tune
+//      session had trials that could not run, or a soak found a problem
 //   2  bad command line (also a bare `lmsim`: it prints the usage), or a SimError:
 //      unreadable or malformed input, a firmware that is missing, not an AVR ELF,
 //      or does not boot or answer

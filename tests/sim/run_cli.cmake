@@ -30,8 +30,8 @@ lm_refused_track(lmsim_run_hostile_start start.json
 # issue 15, smaller defects: each refused (or answered) at once.
 lm_refused_track(lmsim_run_track_unknown_key misspelt.json "{\"line_widht_cm\": 3, \"segments\": [${lm_seg}]}"
                  "line_widht_cm: unknown key .did you mean line_width_cm..")
-file(MAKE_DIRECTORY ${LM_HOSTILE}/oval)
-lm_cli_refuses(lmsim_run_track_is_a_folder "oval: a folder, not a track file .built-in tracks: paper" run --track oval)
+file(MAKE_DIRECTORY ${LM_HOSTILE}/loop)
+lm_cli_refuses(lmsim_run_track_is_a_folder "loop: a folder, not a track file .built-in tracks: paper" run --track loop)
 set_tests_properties(lmsim_run_track_is_a_folder PROPERTIES WORKING_DIRECTORY ${LM_HOSTILE})
 lm_cli_refuses(lmsim_unknown_command_names_it "unknown command 'rn' .did you mean run.." rn --track paper)
 lm_cli_refuses(lmsim_unknown_option_suggests "--trak: did you mean --track." run --trak paper)

@@ -22,12 +22,7 @@ json xy(world::Vec2 v) { return json::array({std::round(v.x_cm * 10) / 10, std::
 std::string twin_scene(const TwinLink& t) {
   const world::Track& track = t.track();
   json line = json::array();
-  for (double s = 0; s < track.length_cm(); s += 2) {
-    const world::Pose p = track.point_at(s);
-    line.push_back(xy({p.x_cm, p.y_cm}));
-  }
-  const world::Pose end = track.point_at(track.length_cm());
-  line.push_back(xy({end.x_cm, end.y_cm}));
+  for (const world::Vec2& p : track.polyline(2)) line.push_back(xy(p));
   json boxes = json::array();
   for (const world::Obstacle& o : track.obstacles()) {
     json q = json::array();

@@ -65,6 +65,11 @@ nlohmann::json twin_json(const TwinResult& r) {
       {"mode_time_s", modes},
       {"avg_current_ma", r.avg_current_ma},
       {"battery_runtime_h", r.battery_runtime_h},
+      {"laps", [&r] {
+         nlohmann::json laps = nlohmann::json::array();
+         for (const LapReport& l : r.laps) laps.push_back({{"time_s", l.time_s}, {"mean_cm", l.mean_cm}, {"max_cm", l.max_cm}});
+         return laps;
+       }()},
   };
 }
 
@@ -101,6 +106,11 @@ void print_twin_table(std::ostream& out, const TwinResult& r) {
   row("obstacles met/detected/avoided", f("%.0f / %.0f / %.0f", met, detected, avoided));
   row("line lost (entries into SEARCH)", std::to_string(r.line_lost_events));
   row("collisions", std::to_string(r.collisions));
+  for (size_t i = 0; i < r.laps.size(); ++i) {
+    std::snprintf(b, sizeof b, "lap %zu [s, cm mean/max]", i + 1);
+    const std::string name = b;
+    row(name.c_str(), f("%.2f  %.2f / %.2f", r.laps[i].time_s, r.laps[i].mean_cm, r.laps[i].max_cm));
+  }
   // Not measured: the paper's current per mode (Table VIII) weighted by the time in each mode.
   row("average current, modelled [mA]",
       f("%.0f  -> %.1f h on 2200 mAh (paper's mA per mode x time in it)", r.avg_current_ma, r.battery_runtime_h));

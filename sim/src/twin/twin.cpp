@@ -53,6 +53,7 @@ class Run {
   void camera();
   void arm_timers();
   void on_row(const TimedRow& r);
+  void end_lap(double t_s);
   void calibrate_sensors();
   void calibrate_on_mat();
   void boot();
@@ -82,6 +83,8 @@ class Run {
   double s_hint_ = 0;
   double last_progress_t_s_ = 0;
   double last_progress_cm_ = 0;
+  double lap_start_t_s_ = 0;
+  size_t lap_start_sample_ = 0;  // index into tracking_
   std::vector<double> tracking_;
   double signed_sum_ = 0;
   WorldStep step_;  // for opt_.hooks.step
@@ -267,6 +270,23 @@ void Run::camera() {
                                   p.lateral_cm, ran_ ? state_ : lm::RunState::Idle});
 }
 
+// A closed track's start line crossed: the lap's figures, and progress from 0 again.
+void Run::end_lap(double t_s) {
+  LapReport lap;
+  lap.time_s = t_s - lap_start_t_s_;
+  const std::vector<double> in_lap(tracking_.begin() + static_cast<std::ptrdiff_t>(lap_start_sample_), tracking_.end());
+  const stats::Summary s = stats::summarize(in_lap);
+  lap.mean_cm = s.mean;
+  lap.max_cm = s.max;
+  res_.laps.push_back(lap);
+  lap_start_t_s_ = t_s;
+  lap_start_sample_ = tracking_.size();
+  res_.progress_cm = 0;
+  last_progress_cm_ = 0;
+  last_progress_t_s_ = t_s;
+  s_hint_ = 0;
+}
+
 void Run::on_row(const TimedRow& r) {
   ++res_.telemetry_rows;
   const lm::RunState s = r.row.state;
@@ -413,16 +433,23 @@ TwinResult Run::go() {
   started_ = true;
   go_t_s_ = board_->mcu.time_s();
   last_progress_t_s_ = go_t_s_;
-  const double max_s = opt_.max_time_s > 0 ? opt_.max_time_s
-                                           : 3.0 * track_.length_cm() / 100.0 / nominal_speed_m_s(pwm) + 30.0;
+  lap_start_t_s_ = go_t_s_;
+  if (opt_.laps > 1 && !track_.closed())
+    throw SimError("track '" + track_.name() + "' does not end where it starts: laps need a closed track (e.g. oval)");
+  const double max_s = opt_.max_time_s > 0
+                           ? opt_.max_time_s
+                           : 3.0 * std::max(1, opt_.laps) * track_.length_cm() / 100.0 / nominal_speed_m_s(pwm) + 30.0;
   double next_report = go_t_s_ + 1.0;
   while (true) {
     board_->run_ms(10);
     const double t = board_->mcu.time_s();
     if (res_.progress_cm >= track_.length_cm() - kCompleteMarginCm) {
-      res_.completed = true;
-      res_.end_reason = "completed";
-      break;
+      if (opt_.laps > 1) end_lap(t);
+      if (static_cast<int>(res_.laps.size()) >= opt_.laps || opt_.laps <= 1) {
+        res_.completed = true;
+        res_.end_reason = opt_.laps > 1 ? std::to_string(res_.laps.size()) + " laps completed" : "completed";
+        break;
+      }
     }
     if (opt_.hooks.step && step_.end) {
       res_.end_reason = "ended by the fault hook";
@@ -454,6 +481,12 @@ TwinResult Run::go() {
     }
   }
   if (opt_.hooks.end) opt_.hooks.end(*board_);
+  if (opt_.status_at_end) {
+    try {
+      res_.final_status = board_->command("status", 1000);
+    } catch (const SimError&) {  // a hung or crashed firmware: no answer is the answer
+    }
+  }
   const double end_t = board_->mcu.time_s();
   res_.sim_time_s = end_t;
   res_.run_time_s = end_t - go_t_s_;

@@ -66,15 +66,26 @@ TrackSpec obstacle() {
   return t;
 }
 
+// A closed loop for long runs (lmsim soak, --laps): two 2 m straights joined
+// by 180-degree arcs of 40 cm; it ends where it starts, heading the same way.
+TrackSpec oval() {
+  TrackSpec t;
+  t.name = "oval";
+  t.start = {100, 60, 0};
+  t.segments = {straight(200), left(40, 180), straight(200), left(40, 180)};
+  return t;
+}
+
 }  // namespace
 
-std::vector<std::string> builtin_track_names() { return {"paper", "curves15", "straight", "obstacle"}; }
+std::vector<std::string> builtin_track_names() { return {"paper", "curves15", "straight", "obstacle", "oval"}; }
 
 TrackSpec builtin_track_spec(const std::string& name) {
   if (name == "paper") return paper();
   if (name == "curves15") return curves15();
   if (name == "straight") return straight_track();
   if (name == "obstacle") return obstacle();
+  if (name == "oval") return oval();
   std::string list;
   for (const std::string& n : builtin_track_names()) list += (list.empty() ? "" : ", ") + n;
   throw SimError("unknown built-in track \"" + name + "\"; built-in tracks: " + list);

@@ -88,6 +88,12 @@ Pose Track::point_at(double s_cm) const {
   return seg.point_at(s - seg.s0_cm);
 }
 
+bool Track::closed() const {
+  const Pose a = start(), b = point_at(length_cm_);
+  const double turn = std::remainder(b.heading_rad - a.heading_rad, 2 * kPi);
+  return std::hypot(b.x_cm - a.x_cm, b.y_cm - a.y_cm) < 1.0 && std::fabs(turn) < kPi / 180;
+}
+
 Track::Projection Track::nearest_in(Vec2 p, double lo_cm, double hi_cm) const {
   Projection best{0, 0, -1};
   for (const TrackSegment& t : segments_) {

@@ -194,7 +194,7 @@ TEST(WorldTrackJson, AFolderIsNotATrackFile) {
       Track::load(name);
       ADD_FAILURE() << "no error";
     } catch (const lmsim::SimError& e) {
-      EXPECT_EQ(std::string(e.what()), name + ": a folder, not a track file (built-in tracks: paper, curves15, straight, obstacle)");
+      EXPECT_EQ(std::string(e.what()), name + ": a folder, not a track file (built-in tracks: paper, curves15, straight, obstacle, oval)");
     }
   }
 }
@@ -213,7 +213,7 @@ TEST(WorldTrackJson, UnknownNamesListTheBuiltIns) {
     } catch (const lmsim::SimError& e) {
       const std::string m = e.what();
       EXPECT_NE(m.find("\"nope\""), std::string::npos) << m;
-      EXPECT_NE(m.find("paper, curves15, straight, obstacle"), std::string::npos) << m;
+      EXPECT_NE(m.find("paper, curves15, straight, obstacle, oval"), std::string::npos) << m;
     }
   }
   EXPECT_THROW(Track::load("/no/such/dir/track.json"), lmsim::SimError);

@@ -22,6 +22,12 @@ Track mixed() {
   return make({SegmentSpec::straight(100), SegmentSpec::arc(50, 90), SegmentSpec::straight(100), SegmentSpec::arc(30, -90)});
 }
 
+TEST(WorldTrack, ClosedWhenItEndsWhereItStarts) {
+  EXPECT_TRUE(Track::builtin("oval").closed());
+  EXPECT_NEAR(Track::builtin("oval").length_cm(), 400 + 2 * kPi * 40, 1e-6);
+  for (const char* open : {"paper", "curves15", "straight", "obstacle"}) EXPECT_FALSE(Track::builtin(open).closed()) << open;
+}
+
 TEST(WorldTrack, Length) {
   EXPECT_NEAR(mixed().length_cm(), 200 + 25 * kPi + 15 * kPi, 1e-9);
   EXPECT_NEAR(make({SegmentSpec::arc(20, -360)}).length_cm(), 40 * kPi, 1e-9);

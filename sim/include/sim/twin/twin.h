@@ -89,7 +89,9 @@ struct TwinOptions {
   double start_lateral_cm = 0;   // start pose displaced left (+) of the line
   double start_heading_deg = 0;  // and turned (+ = left)
   double ambient_mv = 0;         // IR ambient offset (sunlight)
-  double max_time_s = 0;         // 0: 3 x the track at the nominal speed, + 30 s
+  double max_time_s = 0;         // 0: 3 x the track (each lap) at the nominal speed, + 30 s
+  int laps = 1;                  // > 1: laps of a closed track (Track::closed); ends after them or at max_time_s
+  bool status_at_end = false;    // ask `status` when the run ends (TwinResult::final_status)
   Procedure procedure = Procedure::FromConfig;
   // Non-empty: the robot was calibrated before (calibrate_robot()) and these
   // are its EEPROM contents. It boots with them, as a user's robot does after
@@ -125,6 +127,11 @@ struct ObstacleReport {
   double met_t_s = -1, detect_t_s = -1, avoid_t_s = -1, passed_t_s = -1;
 };
 
+struct LapReport {
+  double time_s = 0;               // start line to start line
+  double mean_cm = 0, max_cm = 0;  // |lateral| while FOLLOW/DETECT in it
+};
+
 struct TwinResult {
   std::string track, config, end_reason;  // completed / timeout / gave up / watchdog reset / stuck
   bool completed = false;
@@ -146,6 +153,8 @@ struct TwinResult {
   std::vector<SerialLine> serial;      // everything the firmware printed (keep_trace)
   uint64_t telemetry_rows = 0;
   std::vector<std::string> procedure_replies;  // the firmware's answers to the procedure's commands
+  std::vector<LapReport> laps;         // every lap driven on a closed track (laps > 1)
+  std::string final_status;            // status_at_end: the reply ("" if none came)
 };
 
 // Throws SimError for bad tracks, configurations or firmware that will not boot.

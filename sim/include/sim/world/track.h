@@ -39,6 +39,8 @@ class Track {
   double line_width_cm() const { return spec_.line_width_cm; }
   Pose start() const { return spec_.start; }
   double length_cm() const { return length_cm_; }
+  // It ends where it starts, heading the same way (within 1 cm and 1 degree): a loop to drive laps on.
+  bool closed() const;
   const std::vector<TrackSegment>& segments() const { return segments_; }
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
 
