@@ -97,16 +97,16 @@ TEST_F(SessionTest, NothingIsSentBeforeTheRobotIsReady) {
   EXPECT_NE(why.find("waiting for the boot banner"), std::string::npos) << why;
   EXPECT_TRUE(link->sent_lines().empty());
   link->is_ready = true;
-  EXPECT_TRUE(sent_soon({"stream on", "params"}));
+  EXPECT_TRUE(sent_soon({"params", "stream on"}));
   EXPECT_EQ(session->command("go"), "");
-  EXPECT_TRUE(sent_soon({"stream on", "params", "go"}));
+  EXPECT_TRUE(sent_soon({"params", "stream on", "go"}));
   EXPECT_EQ(events("sent", 3).back()["text"], "go");
 }
 
 TEST_F(SessionTest, BadCommandsAreRefusedWithTheReason) {
   start();
   link->is_ready = true;
-  EXPECT_TRUE(sent_soon({"stream on", "params"}));
+  EXPECT_TRUE(sent_soon({"params", "stream on"}));
   EXPECT_EQ(session->command(""), "empty command");
   EXPECT_NE(session->command("go\nstop").find("line end"), std::string::npos);
   EXPECT_NE(session->command(std::string(201, 'x')).find("longer than 200"), std::string::npos);
@@ -155,9 +155,9 @@ TEST_F(SessionTest, ParametersComeFromListingsAndReplies) {
 TEST_F(SessionTest, AResetStartsTheStreamAgain) {
   start();
   link->is_ready = true;
-  EXPECT_TRUE(sent_soon({"stream on", "params"}));
+  EXPECT_TRUE(sent_soon({"params", "stream on"}));
   link->print("# LineMaster 1.0 reset=watchdog");
-  EXPECT_TRUE(sent_soon({"stream on", "params", "stream on", "params"}));
+  EXPECT_TRUE(sent_soon({"params", "stream on", "params", "stream on"}));
 }
 
 TEST_F(SessionTest, RecordingWritesFromTheStreamsDump) {
@@ -165,10 +165,10 @@ TEST_F(SessionTest, RecordingWritesFromTheStreamsDump) {
   o.record_dir = ::testing::TempDir();
   start(o);
   link->is_ready = true;
-  EXPECT_TRUE(sent_soon({"stream on", "params"}));
+  EXPECT_TRUE(sent_soon({"params", "stream on"}));
   json r = session->record(true);
   ASSERT_TRUE(r["ok"].get<bool>()) << r.dump();
-  EXPECT_TRUE(sent_soon({"stream on", "params", "stream on"}));
+  EXPECT_TRUE(sent_soon({"params", "stream on", "stream on"}));
   EXPECT_FALSE(session->record(true)["ok"].get<bool>());  // already recording
   link->print("OK stream on");
   link->print("# tick_ms=20");

@@ -293,7 +293,8 @@ void Session::run(const std::atomic<bool>& stop) {
     if (!started_ && ready_ && opt_.stream_at_start) {  // at start and after every reset
       started_ = true;
       std::lock_guard<std::mutex> lock(mu_);
-      queued_commands_.insert(queued_commands_.begin(), {"stream on", "params"});
+      // The ranges first, while no rows stream: a listing during the stream costs rows (drops).
+      queued_commands_.insert(queued_commands_.begin(), {"params", "stream on"});
     }
     apply_queued();
   }
