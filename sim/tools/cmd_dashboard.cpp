@@ -53,7 +53,6 @@ std::string hex_beside(const std::string& elf) {
 std::unique_ptr<dashboard::RobotLink> make_link(DashboardArgs& a) {
   if (a.twin) {
     if (!a.robot.empty()) a.twin_opt.robot = world::load_robot_file(a.robot);
-    a.twin_opt.keep_trace = false;
     std::cerr << "lmsim dashboard: preparing the twin (boot, calibration) ...\n";
     return std::make_unique<dashboard::TwinLink>(a.twin_opt, a.speed);
   }

@@ -18,8 +18,8 @@
 // 10  SEARCH   line seen                                          FOLLOW   reset controller
 // 11  SEARCH   search_timeout_ms elapsed (when > 0)               SEARCH   motors off, gave up (line)
 // 12  AVOID    entering it once more than avoid_tries (when > 0)  AVOID    motors off, gave up (obstacle)
-// 13  AVOID    TURN done and still near (watch on)                 AVOID    motors off, gave up (sonar): a box
-//              straight ahead is not ahead after turning away from it; a sonar stuck on a near reading is
+// 13  AVOID    TURN done and still near (watch on)                AVOID    motors off, gave up (sonar): a box
+//              straight ahead is not ahead after turning away from it; a sonar stuck on a near reading is (Fault::SonarNear)
 // Tries count AVOID entries; a clear ping while following (FOLLOW, DETECT)
 // starts the count again. (Pilot: entering AVOID or SEARCH makes the line
 // estimator forget the line, so only a sensor that sees it counts.)

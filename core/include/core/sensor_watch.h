@@ -14,7 +14,7 @@
 //                        a plain floor has a quiet partner; a wide line is left behind
 //                        by a turn: no fault)
 //   IR flat              every sample of 500 ms of ticks the same value: a working
-//                        sensor is never noise-free (this one is stuck, or its wire holds a level)
+//                        sensor always jitters by a count or two (this one is stuck, or its wire holds a level)
 //   IR noisy             the 5 samples of one tick 300 LSB or more apart, 3 ticks in 5:
 //                        the line cannot cross a sensor in the 1 ms they take
 //   steering saturated   |u| at the limit for 2 s while following: one motor stalled,

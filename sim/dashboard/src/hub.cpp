@@ -13,7 +13,7 @@ uint64_t Hub::publish(std::string json) {
       events_.pop_front();
       ++first_;
     }
-    n = first_ + events_.size() - 1;
+    n = last();
   }
   cv_.notify_all();
   return n;
@@ -21,26 +21,20 @@ uint64_t Hub::publish(std::string json) {
 
 uint64_t Hub::start_for_reader(size_t backlog) const {
   std::lock_guard<std::mutex> lock(mu_);
-  const uint64_t newest = first_ + events_.size() - 1;
+  const uint64_t newest = last();
   const uint64_t oldest_wanted = newest >= backlog ? newest - backlog + 1 : 1;
   return std::max(oldest_wanted, first_) - 1;
 }
 
 uint64_t Hub::wait(uint64_t seen, std::chrono::milliseconds timeout, std::vector<std::string>* out, size_t max) {
   std::unique_lock<std::mutex> lock(mu_);
-  const auto newest = [this] { return first_ + events_.size() - 1; };
-  cv_.wait_for(lock, timeout, [&] { return closed_ || newest() > seen; });
+  cv_.wait_for(lock, timeout, [&] { return closed_ || last() > seen; });
   if (seen + 1 < first_) seen = first_ - 1;  // fell behind the kept window: skip ahead
-  while (seen < newest() && max-- > 0) {
+  while (seen < last() && max-- > 0) {
     ++seen;
     out->push_back(events_[seen - first_]);
   }
   return seen;
-}
-
-uint64_t Hub::newest() const {
-  std::lock_guard<std::mutex> lock(mu_);
-  return first_ + events_.size() - 1;
 }
 
 void Hub::close() {

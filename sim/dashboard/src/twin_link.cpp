@@ -10,9 +10,7 @@ constexpr size_t kKeepLines = 2000;
 }  // namespace
 
 TwinLink::TwinLink(const twin::TwinOptions& opt, double speed)
-    : twin_(opt), robot_name_(opt.robot.name), speed_(speed) {
-  twin_.board().uart.keep_lines(true);
-}
+    : twin_(opt), robot_name_(opt.robot.name), speed_(speed) {}
 
 std::string TwinLink::describe() const {
   return "twin: track " + twin_.track().name() + ", robot " + robot_name_;

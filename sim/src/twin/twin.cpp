@@ -109,6 +109,11 @@ Run::Run(const TwinOptions& opt)
   ir_l_ = world::Tcrt5000(wp_.ir_sensor(0));
   ir_r_ = world::Tcrt5000(wp_.ir_sensor(1));
   sonar_ = world::SonarModel(wp_.sonar);
+  for (int i = 0; i < 2; ++i) {  // the levels a fault hook offsets from: fixed for the run
+    const world::Tcrt5000& s = i == 0 ? ir_l_ : ir_r_;
+    step_.ir_white_mv[i] = s.level_mv(0);
+    step_.ir_black_mv[i] = s.level_mv(1);
+  }
 
   robot_.reset(placed(track_, 0, true));
   robot_.set_obstacles(&track_.obstacles());
@@ -185,11 +190,6 @@ void Run::physics() {
     step_.y_cm = robot_.pose().y_cm;
     step_.heading_rad = robot_.pose().heading_rad;
     step_.collisions = robot_.collisions();
-    for (int i = 0; i < 2; ++i) {
-      const world::Tcrt5000& s = i == 0 ? ir_l_ : ir_r_;
-      step_.ir_white_mv[i] = s.level_mv(0);
-      step_.ir_black_mv[i] = s.level_mv(1);
-    }
   }
   uint16_t l, r;
   if (calibrate_fraction_ >= 0) {
@@ -426,6 +426,8 @@ TwinResult Run::go() {
   const auto wall0 = std::chrono::steady_clock::now();
   res_.track = track_.name();
   res_.track_length_cm = track_.length_cm();
+  if (opt_.laps > 1 && !track_.closed())
+    throw SimError("track '" + track_.name() + "' does not end where it starts: laps need a closed track (e.g. oval)");
   start_live();
   const int pwm = board_->get_int("base_pwm");
   board_->start_streaming();
@@ -434,8 +436,6 @@ TwinResult Run::go() {
   go_t_s_ = board_->mcu.time_s();
   last_progress_t_s_ = go_t_s_;
   lap_start_t_s_ = go_t_s_;
-  if (opt_.laps > 1 && !track_.closed())
-    throw SimError("track '" + track_.name() + "' does not end where it starts: laps need a closed track (e.g. oval)");
   const double max_s = opt_.max_time_s > 0
                            ? opt_.max_time_s
                            : 3.0 * std::max(1, opt_.laps) * track_.length_cm() / 100.0 / nominal_speed_m_s(pwm) + 30.0;
@@ -444,10 +444,11 @@ TwinResult Run::go() {
     board_->run_ms(10);
     const double t = board_->mcu.time_s();
     if (res_.progress_cm >= track_.length_cm() - kCompleteMarginCm) {
-      if (opt_.laps > 1) end_lap(t);
-      if (static_cast<int>(res_.laps.size()) >= opt_.laps || opt_.laps <= 1) {
+      const bool lapping = opt_.laps > 1;
+      if (lapping) end_lap(t);
+      if (!lapping || static_cast<int>(res_.laps.size()) >= opt_.laps) {
         res_.completed = true;
-        res_.end_reason = opt_.laps > 1 ? std::to_string(res_.laps.size()) + " laps completed" : "completed";
+        res_.end_reason = lapping ? std::to_string(res_.laps.size()) + " laps completed" : "completed";
         break;
       }
     }
@@ -526,8 +527,15 @@ Calibrated calibrate_robot(const TwinOptions& opt) {
   return run.calibrate();
 }
 
+namespace {
+TwinOptions without_trace(TwinOptions o) {  // a live twin runs for hours: keep no samples
+  o.keep_trace = false;
+  return o;
+}
+}  // namespace
+
 struct LiveTwin::Impl {
-  explicit Impl(const TwinOptions& o) : opt(o), run((opt.keep_trace = false, opt)) {}
+  explicit Impl(const TwinOptions& o) : opt(without_trace(o)), run(opt) {}
   TwinOptions opt;  // Run keeps a reference: it lives here
   Run run;
 };

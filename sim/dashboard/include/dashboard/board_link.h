@@ -47,7 +47,6 @@ class BoardLink : public RobotLink {
   void set_ir_mv(int left_mv, int right_mv);
   void set_distance_cm(double cm);  // < 0: no echo
   void set_button(bool down);
-  const std::string& port() const { return nano_.port(); }
 
  private:
   struct Inputs {

@@ -33,11 +33,12 @@ class Hub {
   // waiting up to `timeout` for one; returns the number of the last one
   // appended (`seen` if none). Returns at once after close().
   uint64_t wait(uint64_t seen, std::chrono::milliseconds timeout, std::vector<std::string>* out, size_t max = 1000);
-  uint64_t newest() const;
   void close();  // wakes every reader; they end
   bool closed() const;
 
  private:
+  uint64_t last() const { return first_ + events_.size() - 1; }  // the newest event's number; mu_ held
+
   const size_t keep_;
   mutable std::mutex mu_;
   std::condition_variable cv_;

@@ -30,7 +30,6 @@ class SerialLink : public RobotLink {
   bool ready() const override;
   void send(const std::string& line) override;
   std::string condition() const override;
-  bool open() const { return fd_ >= 0; }
 
  private:
   bool reopen(std::string* why);
