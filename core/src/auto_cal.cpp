@@ -71,13 +71,23 @@ uint16_t AutoCal::half_turns_ms() const {
   return static_cast<uint16_t>(ticks * cfg_->tick_ms);  // (a + b) / 2 * 2
 }
 
-void AutoCal::steered(int16_t u_pwm) {
+void AutoCal::steered(const MotorCommand& c) {
   if (step_ != Step::Straight) return;
-  // The ticks that follow are 1 .. end - 1; the last kTrimTicks of them count.
-  const uint16_t end = ms_to_ticks(kStraightMs, cfg_->tick_ms);
-  if (ticks_ + kTrimTicks < end || turn_ticks_ >= kTrimTicks) return;
-  u_sum_ = static_cast<int16_t>(u_sum_ + u_pwm);
-  ++turn_ticks_;
+  const bool right = c.left_pwm > c.right_pwm, was_right = steer_right_;
+  steer_right_ = right;
+  if (ticks_ < ms_to_ticks(kSettleMs, cfg_->tick_ms)) return;
+  if (right && !was_right) {  // a switch: a cycle ends and the next begins here
+    if (turn_ticks_ == 0) {
+      sums_[kLeft] = sums_[kRight] = 0;
+    } else {
+      sums_[kLeftWhole] = sums_[kLeft];
+      sums_[kRightWhole] = sums_[kRight];
+    }
+    if (turn_ticks_ < 0xFFFF) ++turn_ticks_;
+  }
+  // Follow duties are 0..255 (mix clamps them).
+  sums_[kLeft] += static_cast<uint16_t>(c.left_pwm);
+  sums_[kRight] += static_cast<uint16_t>(c.right_pwm);
 }
 
 AutoCal::Drive AutoCal::tick(uint16_t left, uint16_t right, const uint16_t* raw_l, const uint16_t* raw_r, uint8_t n,
@@ -89,16 +99,16 @@ AutoCal::Drive AutoCal::tick(uint16_t left, uint16_t right, const uint16_t* raw_
     // The spin has just stopped with a sensor on the line's edge: the line may
     // slip out from under both sensors for a moment while the controller
     // brings the robot round.
-    straight_unseen_ = line_seen ? 0 : static_cast<uint16_t>(straight_unseen_ + 1);
-    if (straight_unseen_ > ms_to_ticks(kStraightLostMs, cfg_->tick_ms)) {
+    unseen_ = line_seen ? 0 : static_cast<uint8_t>(unseen_ == 255 ? 255 : unseen_ + 1);
+    if (unseen_ > ms_to_ticks(kStraightLostMs, cfg_->tick_ms)) {
       step_ = Step::LostLine;
       return d;
     }
     if (ticks_ >= ms_to_ticks(kStraightMs, cfg_->tick_ms)) {
-      const int16_t n_sum = turn_ticks_ ? static_cast<int16_t>(turn_ticks_) : 1;
-      // Rounded to nearest, not towards zero.
-      const int16_t half = u_sum_ < 0 ? static_cast<int16_t>(-n_sum / 2) : static_cast<int16_t>(n_sum / 2);
-      robot_->trim_permille = trim_from_output(*cfg_, cfg_->avoid_pwm, static_cast<int16_t>((u_sum_ + half) / n_sum));
+      // Whole cycles when there were two switches; else all since the settling.
+      const bool whole = turn_ticks_ >= 2;
+      const uint8_t at = whole ? kLeftWhole : kLeft;
+      robot_->trim_permille = trim_from_wheels(sums_[at], sums_[at + 1]);
       robot_->measured = 1;
       step_ = Step::Done;
       return d;
@@ -130,8 +140,9 @@ AutoCal::Drive AutoCal::tick(uint16_t left, uint16_t right, const uint16_t* raw_
       step_ = Step::Straight;  // the levels are written (verify)
       ticks_ = 0;
       turn_ticks_ = 0;
-      u_sum_ = 0;
-      straight_unseen_ = 0;
+      for (uint32_t& x : sums_) x = 0;
+      unseen_ = 0;
+      steer_right_ = false;
       d.follow = true;
       d.pwm = cfg_->avoid_pwm;
       return d;

@@ -44,11 +44,17 @@ MotorCommand trimmed(const Robot& r, MotorCommand c) {
   return c;
 }
 
-int16_t trim_from_output(const Config& c, uint8_t base_pwm, int16_t mean_u) {
-  if (base_pwm == 0) return 0;
-  // steer_toward: v_L = base - u, v_R = base + u, so right - left = 2u; printed sign: -2u.
-  const int32_t t = 2000L * mean_u / base_pwm;
-  return static_cast<int16_t>(clamp32(c.steer_toward ? t : -t, -500, 500));
+int16_t trim_from_wheels(uint32_t left_sum, uint32_t right_sum) {
+  // Scaled down until 2000 x the total fits int32 (AutoCal's sums stay below:
+  // at most 400 ticks of 2 x 255).
+  while (left_sum + right_sum >= (1UL << 20)) {
+    left_sum >>= 1;
+    right_sum >>= 1;
+  }
+  const int32_t total = static_cast<int32_t>(left_sum + right_sum);
+  if (total == 0) return 0;
+  const int32_t t = 2000L * (static_cast<int32_t>(right_sum) - static_cast<int32_t>(left_sum)) / total;
+  return static_cast<int16_t>(clamp32(t, -500, 500));
 }
 
 }  // namespace lm

@@ -36,10 +36,15 @@ struct CalRun {
     ++ticks;
     return last;
   }
-  // One tick of the straight: the line seen or not, the controller's answer u.
+  // One tick of the straight: the line seen or not, the wheel duties the
+  // controller gave (u steers right: the left wheel faster).
   lm::AutoCal::Drive straight(int16_t u, bool seen = true) {
+    const int16_t base = cfg.avoid_pwm;
+    return straight(lm::MotorCommand{static_cast<int16_t>(base + u), static_cast<int16_t>(base - u), false}, seen);
+  }
+  lm::AutoCal::Drive straight(const lm::MotorCommand& wheels, bool seen = true) {
     last = cal.tick(400, 150, nullptr, nullptr, 0, seen);
-    if (last.follow) cal.steered(u);
+    if (last.follow) cal.steered(wheels);
     return last;
   }
   // start(), then both turns: the step they end in (Straight when all went well).
@@ -138,12 +143,13 @@ TEST(AutoCal, WritesVerifiedLevels) {
   EXPECT_EQ(run.last.pwm, run.cfg.avoid_pwm);
 }
 
-// STRAIGHT: kStraightMs of following; the mean controller output is the trim
-// (right minus left, of the speed: 2 u / avoid_pwm) and the robot is measured.
-TEST(AutoCal, StraightGivesTheTrimFromTheMeanOutput) {
-  struct Case { int16_t u; int16_t trim_lo, trim_hi; };
-  // The mean of the last 64 ticks: 2000 u / avoid_pwm permille.
-  const Case cases[] = {{0, 0, 0}, {5, 100, 100}, {-5, -100, -100}, {10, 200, 200}, {-20, -400, -400}};
+// STRAIGHT: kStraightMs of following, and the robot is measured. Steady
+// duties (no switch of the steering) count from kSettleMs: the trim is
+// 2 (right - left) / (left + right), of the duties, in permille.
+TEST(AutoCal, StraightGivesTheTrimFromTheWheelDuties) {
+  struct Case { int16_t u; int16_t trim; };
+  // avoid_pwm 100: left 100 + u, right 100 - u.
+  const Case cases[] = {{0, 0}, {-5, 100}, {5, -100}, {-10, 200}, {20, -400}};
   for (const auto& c : cases) {
     CalRun run(3000, 1500);
     ASSERT_EQ(run.turns(), Step::Straight);
@@ -151,36 +157,51 @@ TEST(AutoCal, StraightGivesTheTrimFromTheMeanOutput) {
     int k = 0;
     lm::AutoCal::Drive d{};
     for (; k < 1000 && run.cal.running(); ++k) {
-      d = run.straight(c.u);
+      // The first ticks (the robot brought round) are not counted.
+      d = run.straight(k < 20 ? static_cast<int16_t>(60) : c.u);
       if (run.cal.running()) {
         ASSERT_TRUE(d.follow);
         ASSERT_EQ(d.pwm, run.cfg.avoid_pwm);
       }
     }
-    EXPECT_EQ(k, lm::AutoCal::kStraightMs / run.cfg.tick_ms);  // 125 ticks
+    EXPECT_EQ(k, lm::AutoCal::kStraightMs / run.cfg.tick_ms);  // 200 ticks
     EXPECT_EQ(run.cal.step(), Step::Done);
     EXPECT_FALSE(run.cal.running());
     EXPECT_FALSE(d.follow);
     EXPECT_EQ(d.command, lm::kCoast);
-    EXPECT_GE(run.robot.trim_permille, c.trim_lo) << c.u;
-    EXPECT_LE(run.robot.trim_permille, c.trim_hi) << c.u;
+    EXPECT_EQ(run.robot.trim_permille, c.trim) << c.u;
     EXPECT_EQ(run.robot.measured, 1);
     EXPECT_EQ(run.robot.spin_slow_ms, slow_ms);  // the timing stays
   }
 }
 
-// The trim is the mean of u over the straight's last ticks, rounded: a steady
-// u gives its own trim within one PWM step (20 permille at PWM 100), also when
-// the start of the straight (the controller bringing the robot round) differs.
-// (A running mean from 0 with a 32-tick time constant reached only 91 % of it.)
-TEST(AutoCal, TrimOfASteadyOutputIsUnbiased) {
-  for (const int16_t u : {5, 10, 20, -20}) {
+// On a straight the controller weaves: so many ticks steering right, so many
+// left. Only whole cycles give the duties that hold the heading; the straight
+// ends part-way through one. Right 8 ticks at 150/50, left 6 at 50/150:
+// per cycle left 1500, right 1300, trim 2000 (1300 - 1500) / 2800 = -142.
+// Counted from the first switch to the end instead (the last cycle cut part
+// way), it would be -156 to -175 for these phases.
+TEST(AutoCal, TrimCountsWholeSteeringCycles) {
+  for (const int phase : {0, 3, 9}) {
     CalRun run(3000, 1500);
     ASSERT_EQ(run.turns(), Step::Straight);
-    for (int k = 0; k < 1000 && run.cal.running(); ++k) run.straight(k < 40 ? static_cast<int16_t>(-4 * u) : u);
+    for (int k = 0; k < 1000 && run.cal.running(); ++k) {
+      const bool right = (k + phase) % 14 < 8;
+      run.straight(right ? lm::MotorCommand{150, 50, false} : lm::MotorCommand{50, 150, false});
+    }
     ASSERT_EQ(run.cal.step(), Step::Done);
-    EXPECT_NEAR(run.robot.trim_permille, lm::trim_from_output(run.cfg, run.cfg.avoid_pwm, u), 20) << u;
+    EXPECT_EQ(run.robot.trim_permille, -142) << phase;
   }
+}
+
+// A single switch (not one whole cycle) counts from that switch to the end.
+TEST(AutoCal, TrimWithOneSwitchCountsFromIt) {
+  CalRun run(3000, 1500);
+  ASSERT_EQ(run.turns(), Step::Straight);
+  for (int k = 0; k < 1000 && run.cal.running(); ++k)
+    run.straight(k < 100 ? lm::MotorCommand{80, 120, false} : lm::MotorCommand{104, 96, false});
+  ASSERT_EQ(run.cal.step(), Step::Done);
+  EXPECT_EQ(run.robot.trim_permille, -80);  // 2000 (96 - 104) / 200
 }
 
 // Samples are taken only once a sensor is armed (after the crossing that set

@@ -123,35 +123,28 @@ TEST(RobotModel, StraightIsBothWheelsTrimmed) {
   for (const auto& c : cases) EXPECT_EQ(lm::straight(with_trim(c.trim), c.pwm), c.out) << c.trim << " " << c.pwm;
 }
 
-// The trim a run implies: steering toward the line, v_R - v_L = 2u, so
-// t = 2 u / base (x1000), clamped to +-500; the printed sign flips it.
-TEST(RobotModel, TrimFromOutputTable) {
-  const lm::Config toward = lm::tuned_config();
-  const lm::Config printed = lm::paper_config();
-  struct Case { const lm::Config* c; uint8_t base; int16_t mean_u; int16_t trim; };
+// The trim that drives straight with the duties a run gave: left/right =
+// (1 - t/2)/(1 + t/2), t = 2 (right - left) / (left + right), clamped to +-500.
+TEST(RobotModel, TrimFromWheelsTable) {
+  struct Case { uint32_t left, right; int16_t trim; };
   const Case cases[] = {
-      {&toward, 100, 5, 100},     // u = +5 held the line: the right wheel must run 10 % faster
-      {&toward, 100, -5, -100},
-      {&toward, 150, 3, 40},
-      {&toward, 100, 0, 0},
-      {&toward, 100, 30, 500},    // clamped
-      {&toward, 100, -300, -500},
-      {&toward, 0, 5, 0},         // no speed: no trim
-      {&printed, 100, 5, -100},   // v_L = base + u: the other wheel
+      {1000, 1000, 0},
+      {950, 1050, 100},   // the right wheel had to run 10 % faster
+      {1050, 950, -100},
+      {100, 0, -500},     // clamped
+      {0, 100, 500},
+      {0, 0, 0},          // nothing summed: no trim
+      {16777216, 17825792, 60},  // sums past 2^20 are scaled down: the same ratio
   };
-  for (const auto& c : cases)
-    EXPECT_EQ(lm::trim_from_output(*c.c, c.base, c.mean_u), c.trim)
-        << int(c.base) << " " << c.mean_u << " steer " << int(c.c->steer_toward);
+  for (const auto& c : cases) EXPECT_EQ(lm::trim_from_wheels(c.left, c.right), c.trim) << c.left << " " << c.right;
 }
 
-// The trim found from u drives the same wheel difference open loop: the
-// command the controller gave on the straight, v_L = base - u, v_R = base + u.
-TEST(RobotModel, TrimReproducesTheControllersWheelDifference) {
-  const lm::Config cfg = lm::tuned_config();
-  for (const int16_t u : {-20, -7, 0, 4, 15}) {
-    const lm::Robot r = with_trim(lm::trim_from_output(cfg, 100, u));
-    const lm::MotorCommand c = lm::straight(r, 100);
-    EXPECT_NEAR(c.right_pwm - c.left_pwm, 2 * u, 1) << u;
+// The trim found from the duties drives the same wheel ratio open loop.
+TEST(RobotModel, TrimReproducesTheWheelRatio) {
+  struct Case { uint32_t left, right; };
+  for (const Case c : {Case{9000, 11000}, Case{10500, 9500}, Case{10000, 10000}, Case{8000, 12000}}) {
+    const lm::MotorCommand s = lm::straight(with_trim(lm::trim_from_wheels(c.left, c.right)), 100);
+    EXPECT_NEAR(100.0 * s.left_pwm / s.right_pwm, 100.0 * c.left / c.right, 1.0) << c.left << " " << c.right;
   }
 }
 

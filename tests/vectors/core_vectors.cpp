@@ -192,7 +192,6 @@ Robot random_robot(Rng& rng) {
 
 void robot_model(VectorSink sink, Rng& rng) {
   Hash h;
-  const Config toward = tuned_config(), printed = paper_config();
   for (int trial = 0; trial < 40; ++trial) {
     const Robot r = trial == 0 ? nominal_robot() : random_robot(rng);
     for (int i = 0; i < 10; ++i) {
@@ -207,8 +206,10 @@ void robot_model(VectorSink sink, Rng& rng) {
       h.add(c.right_pwm);
       h.add(c.brake);
       h.add(straight(r, static_cast<int16_t>(rng.range(-255, 255))).right_pwm);
-      h.add(trim_from_output(i % 2 ? toward : printed, static_cast<uint8_t>(rng.range(0, 255)),
-                             static_cast<int16_t>(rng.range(-255, 255))));
+      // Sums of a few ticks up to long straights (the scaling past 2^20).
+      const int32_t scale = i % 3 == 0 ? 1 : (i % 3 == 1 ? 200 : 40000);
+      h.add(trim_from_wheels(static_cast<uint32_t>(rng.range(0, 255)) * static_cast<uint32_t>(scale),
+                             static_cast<uint32_t>(rng.range(0, 255)) * static_cast<uint32_t>(scale)));
     }
   }
   sink("robot_model", h.h);
@@ -346,7 +347,10 @@ void auto_cal(VectorSink sink, Rng& rng) {
         r[i] = static_cast<uint16_t>((over_r ? black : white) + rng.range(-2, 2));
       }
       const AutoCal::Drive d = a.tick(l[2], r[2], l, r, 5, k < lose_at);
-      if (d.follow) a.steered(static_cast<int16_t>(bias + rng.range(-3, 3)));
+      if (d.follow) {  // weaving: the steering switches side every few ticks
+        const int16_t u = static_cast<int16_t>(bias + ((k / 7) % 2 ? 40 : -40) + rng.range(-3, 3));
+        a.steered(MotorCommand{static_cast<int16_t>(100 + u), static_cast<int16_t>(100 - u), false});
+      }
       h.add(d.follow);
       h.add(d.pwm);
       h.add(d.command.left_pwm);

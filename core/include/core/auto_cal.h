@@ -21,10 +21,16 @@
 //            lag turns it on a little after the crossing).
 //   3 CHECK  the levels are verified like `cal black`'s (noise, contrast,
 //            polarity) and applied.
-//   4 STRAIGHT  follow the line at avoid_pwm for kStraightMs (4 s); the
-//            controller output's mean over its last kTrimTicks ticks (after
-//            the start has settled) is the trim that drives it straight
-//            (robot_model.h).
+//   4 STRAIGHT  follow the line at avoid_pwm for kStraightMs (4 s). On a
+//            straight the two-sensor controller weaves from edge to edge of
+//            the line (each half-cycle ~0.3 s at PWM 100); after kSettleMs the
+//            wheel duties are summed over whole cycles, from one switch of
+//            the steering to the right (left duty rising above the right) to
+//            the last such switch, where the heading is about the same. The
+//            ratio of the sums is the trim that drives straight
+//            (robot_model.h); a follow that never switches counts all of it.
+//            (A mean of u over the last 2.56 s, not whole cycles, was off by
+//            up to 150 permille on the twin's robots: lmsim faults/robustness.)
 //
 // Each turn ends once both sensors have crossed the line twice and the
 // accumulators have their samples; a turn that sees no line in
@@ -54,7 +60,7 @@ class AutoCal {
   static constexpr uint16_t kTurnTimeoutMs = 12000;
   static constexpr uint16_t kStraightMs = 4000;
   static constexpr uint16_t kStraightLostMs = 400;
-  static constexpr uint8_t kTrimTicks = 128;  // 128 x 255 fits the int16 sum
+  static constexpr uint16_t kSettleMs = 600;  // the straight's start (the robot coming round) is not summed
 
   // The limits its levels must pass: fewer samples than `cal white`/`cal
   // black` (a line crossing gives a few ticks of black), and twice the noise
@@ -83,8 +89,8 @@ class AutoCal {
   // One tick: the median-filtered readings (edges, extremes), this tick's raw
   // samples (the accumulators), and while following whether the line is seen.
   Drive tick(uint16_t left, uint16_t right, const uint16_t* raw_l, const uint16_t* raw_r, uint8_t n, bool line_seen);
-  // After a tick that said follow: the controller output it gave (|u| <= 255).
-  void steered(int16_t u_pwm);
+  // After a tick that said follow: the wheel duties the controller gave.
+  void steered(const MotorCommand& c);
 
   Step step() const { return step_; }
   bool running() const { return step_ >= Step::Slow && step_ <= Step::Straight; }
@@ -109,14 +115,18 @@ class AutoCal {
   Calibrator* cal_ = nullptr;
   Calibration* levels_ = nullptr;
   CalCheck check_{};
+  // STRAIGHT's duty sums (kept scalar: gcc 5.4 takes a union member of
+  // struct type for one that needs a constructor, and App must stay constant)
+  enum : uint8_t { kLeft = 0, kRight, kLeftWhole, kRightWhole };
   union {
-    Sensor s_[2] = {};          // the turns
-    uint16_t straight_unseen_;  // STRAIGHT: ticks in a row without the line
+    Sensor s_[2] = {};    // the turns
+    uint32_t sums_[4];    // STRAIGHT: duties since the first switch; the same up to the latest switch
   };
   Step step_ = Step::Idle;
   uint16_t ticks_ = 0;       // ticks in this step
-  uint16_t turn_ticks_ = 0;  // once measured: one turn at this step's duty; STRAIGHT: outputs summed
-  int16_t u_sum_ = 0;        // STRAIGHT: the controller outputs of its last kTrimTicks ticks
+  uint16_t turn_ticks_ = 0;  // once measured: one turn at this step's duty; STRAIGHT: switches seen
+  uint8_t unseen_ = 0;       // STRAIGHT: ticks in a row without the line (saturates)
+  bool steer_right_ = false; // STRAIGHT: the last tick's left duty was above the right
 };
 
 }  // namespace lm

@@ -31,8 +31,10 @@ uint16_t move_ticks(const Robot& r, uint16_t mm, uint8_t pwm, uint16_t tick_ms);
 MotorCommand trimmed(const Robot& r, MotorCommand c);
 // Both wheels at |pwm| (sign: direction), trimmed so the robot goes straight.
 inline MotorCommand straight(const Robot& r, int16_t pwm) { return trimmed(r, MotorCommand{pwm, pwm, false}); }
-// The trim a line-following run implies: its mean controller output u on a
-// straight at base duty, with the configured steering sign, in permille.
-int16_t trim_from_output(const Config& c, uint8_t base_pwm, int16_t mean_u);
+// The trim that drives straight with the wheel duties a line-following run
+// gave on a straight, summed over whole steering cycles (the robot's heading
+// the same at both ends): left/right = (1 - t/2)/(1 + t/2), so
+// t = 2 (right - left) / (left + right), in permille, within +-500.
+int16_t trim_from_wheels(uint32_t left_sum, uint32_t right_sum);
 
 }  // namespace lm
