@@ -101,6 +101,8 @@ int rerun_trial(ExperimentArgs& a) {
     if (mkdir(a.out.c_str(), 0755) != 0 && errno != EEXIST) throw SimError(a.out + ": cannot create");
     const std::string track = a.out + "/track.json";
     std::ofstream(track) << spec.track_json << "\n";
+    // The trial's robot, for `lmsim run --robot DIR/robot.json --track DIR/track.json`.
+    if (!spec.robot_json.empty()) std::ofstream(a.out + "/robot.json") << spec.robot_json << "\n";
     twin::write_twin_outputs(a.out, r, track);
   }
   return 0;

@@ -80,7 +80,7 @@ TEST(Config, TunedDiffersFromThePaperAsDocumented) {
   EXPECT_EQ(c.avoid_turn_deg, 90);
   EXPECT_EQ(c.avoid_aside_mm, 280);
   EXPECT_EQ(c.avoid_return_deg, 90);
-  EXPECT_EQ(c.avoid_pass_mm, 450);
+  EXPECT_EQ(c.avoid_pass_mm, 550);
   EXPECT_EQ(c.recover_start_radius_mm, 300);
   EXPECT_EQ(c.recover_radius_mm, 1200);
   EXPECT_EQ(c.search_timeout_ms, 20000);

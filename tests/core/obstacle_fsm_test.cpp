@@ -180,7 +180,7 @@ TEST(ObstacleFsm, AvoidWithBypassPhases) {
 
 // Phase lengths from the robot model, for the tuned manoeuvre at 20 ms on the
 // nominal robot: stop 300 ms, reverse 80 mm, turn 90 deg, aside 280 mm,
-// return 90 deg, pass 450 mm.
+// return 90 deg, pass 550 mm.
 TEST(ObstacleFsm, TunedManoeuvrePhaseTicks) {
   auto fp = make_fsm(State::Avoid, lm::tuned_config());
   auto& f = *fp;
@@ -191,7 +191,7 @@ TEST(ObstacleFsm, TunedManoeuvrePhaseTicks) {
       {lm::AvoidPhase::Turn, 50, {-54, 54, false}},
       {lm::AvoidPhase::Aside, 57, {100, 100, false}},
       {lm::AvoidPhase::Return, 50, {54, -54, false}},
-      {lm::AvoidPhase::Pass, 91, {100, 100, false}},
+      {lm::AvoidPhase::Pass, 112, {100, 100, false}},
   };
   for (const auto& p : phases) {
     for (int k = 0; k < p.ticks; ++k) {

@@ -338,7 +338,7 @@ TEST(Pilot, NearReadingAfterTurningAwayIsASonarFault) {
 
 // An obstacle that stays: AVOID twice (tuned avoid_tries 2), and the third
 // entry stops the pilot (Stop::Obstacle). The tuned manoeuvre on the nominal
-// robot is 279 ticks (obstacle_fsm_test.cpp, TunedManoeuvrePhaseTicks). With
+// robot is 300 ticks (obstacle_fsm_test.cpp, TunedManoeuvrePhaseTicks). With
 // the watch off: a constant echo is otherwise a sonar fault (test above).
 TEST(Pilot, AvoidGivesUpAfterTries) {
   lm::Config c = lm::tuned_config();
@@ -346,7 +346,7 @@ TEST(Pilot, AvoidGivesUpAfterTries) {
   Rig rig(c);
   lm::PilotOutputs out{};
   // DETECT on tick 1, AVOID on tick 2, then two manoeuvres.
-  EXPECT_EQ(rig.ticks_until_stopped(340, 100, {echo_mm(150)}, &out), 2 + 2 * 279);
+  EXPECT_EQ(rig.ticks_until_stopped(340, 100, {echo_mm(150)}, &out), 2 + 2 * 300);
   EXPECT_EQ(out.stopped, Stop::Obstacle);
   EXPECT_EQ(out.state, State::Avoid);
   EXPECT_EQ(out.command, lm::kCoast);

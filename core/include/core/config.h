@@ -187,7 +187,7 @@ constexpr Config tuned_config() {
       90,                    // avoid_turn_deg
       280,                   // avoid_aside_mm            paper: 100; clears a 10 cm box with a 15 cm chassis and a turn ~20 degrees short
       90,                    // avoid_return_deg          paper: 0; turn back parallel to the line...
-      450,                   // avoid_pass_mm             paper: 0; ...and drive past the box, then curl back
+      550,                   // avoid_pass_mm             paper: 0; ...and drive past the box, then curl back
       5000,                  // recover_ms
       300,                   // recover_start_radius_mm   paper: 50; comes back from a leg that drifted away
       1200,                  // recover_radius_mm         paper: 300

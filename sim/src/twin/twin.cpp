@@ -48,7 +48,7 @@ class Run {
 
  private:
   std::vector<std::string> commands(const RunConfig& cfg) const;  // what to send before `go`
-  void send(const RunConfig& cfg, const std::string& command);     // throws unless OK
+  std::string send(const RunConfig& cfg, const std::string& command);  // its reply; throws unless OK
   void physics();
   void camera();
   void arm_timers();
@@ -360,9 +360,10 @@ std::vector<std::string> Run::commands(const RunConfig& cfg) const {
   return commands;
 }
 
-void Run::send(const RunConfig& cfg, const std::string& c) {
+std::string Run::send(const RunConfig& cfg, const std::string& c) {
   const std::string reply = board_->command(c);
   if (reply.rfind("OK", 0) != 0) throw SimError(cfg.name + ": the firmware refused '" + c + "': " + reply);
+  return reply;
 }
 
 // The procedure the options (or else the configuration) name, and the commands around it.
@@ -375,6 +376,8 @@ void Run::prepare(const RunConfig& cfg, const std::vector<std::string>& commands
     // (cal_pwm, track_mm, ...), `cal auto` on the shipped controller, then
     // every other change, so that a configuration that cannot follow a line
     // (an ablation) is still calibrated.
+    // The README's first step: the wheel track, measured with a ruler to the millimetre.
+    res_.procedure_replies.push_back(send(cfg, "set track_mm " + std::to_string(std::lround(wp_.robot.wheel_track_cm * 10))));
     std::vector<std::string> after;
     for (const std::string& c : commands)
       if (is_calibration_command(c)) send(cfg, c);

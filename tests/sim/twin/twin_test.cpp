@@ -75,6 +75,17 @@ TEST(Twin, ObstacleIsDetectedAvoidedAndTheLineReacquired) {
 
 // Out of reach: started 30 cm beside the line the firmware cannot see it. It
 // must end in SEARCH and then stop cleanly (tuned: 20 s search timeout).
+// The README's procedure starts with the wheel track measured with a ruler:
+// `set track_mm` gets this robot's own (17.3 cm -> 173), before `cal auto`.
+TEST(Twin, ProcedureSetsTheRobotsOwnWheelTrack) {
+  lmsim::twin::TwinOptions o = options("straight");
+  o.robot.wheel_track_cm = 17.3;
+  const lmsim::twin::Calibrated c = lmsim::twin::calibrate_robot(o);
+  ASSERT_GE(c.procedure_replies.size(), 3u);
+  EXPECT_EQ(c.procedure_replies[0], "OK track_mm=173");
+  EXPECT_EQ(c.procedure_replies[1].rfind("OK cal auto", 0), 0u) << c.procedure_replies[1];
+}
+
 TEST(Twin, StartedFarFromTheLineSearchesThenStopsCleanly) {
   lmsim::twin::TwinOptions o = options("straight");
   o.start_lateral_cm = 30;
