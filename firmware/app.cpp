@@ -2,8 +2,10 @@
 
 #include "board.h"
 #include "commands.h"
+#include "contract/params.h"
 #include "hal/progmem.h"
 #include "names.h"
+#include "params.h"
 #include "telemetry.h"
 
 namespace lm {
@@ -130,13 +132,25 @@ void App::finished(const PilotOutputs& out) {
     cal_.show_result(out.stopped == Stop::CalDone, settings_.config.tick_ms);  // the button's save: say_stopped
   if (out.stopped == Stop::TuneDone) {
     // The gains were measured at base_pwm; kept as at gain_ref_pwm (pilot.h).
+    // All three or none: a fast weave can give a Ki past its range, which the
+    // EEPROM record would then refuse on the next boot (found by the fuzzer).
     const PidGains g = pilot_.tune().gains();
     Config& c = settings_.config;
     const int32_t ref = c.gain_ref_pwm, base = c.base_pwm ? c.base_pwm : 1;
-    c.kp_milli = ref ? g.kp_milli * ref / base : g.kp_milli;
-    c.ki_milli = ref ? g.ki_milli * ref / base : g.ki_milli;
-    c.kd_milli = g.kd_milli;
-    apply_settings();
+    const int32_t v[3] = {ref ? g.kp_milli * ref / base : g.kp_milli, ref ? g.ki_milli * ref / base : g.ki_milli,
+                          g.kd_milli};
+    tune_refused_ = 0;
+    for (uint8_t i = 0; i < 3; ++i) {
+      ParamInfo info;
+      param_info(static_cast<uint8_t>(static_cast<uint8_t>(Param::Kp) + i), &info);
+      if (!param_in_range(info, v[i])) tune_refused_ = 1;
+    }
+    if (!tune_refused_) {
+      c.kp_milli = v[0];
+      c.ki_milli = v[1];
+      c.kd_milli = v[2];
+      apply_settings();
+    }
   }
   note(Note::Stopped);
 }

@@ -97,6 +97,7 @@ class App {
   uint8_t hang_requested_ : 1;
   uint8_t save_after_cal_ : 1;  // the button's calibration: save when verified
   uint8_t stopped_in_ : 2;      // the Pilot::Mode the latest stop ended: a fault answers `cal auto`/`tune`
+  uint8_t tune_refused_ : 1;    // the latest `tune` measured gains outside their ranges: unchanged
   Test test_{};
   uint16_t test_ticks_{};
   Stop stopped_{};         // the latest reason the pilot stopped by itself
@@ -106,7 +107,7 @@ class App {
   uint16_t drops_{};
 
  public:
-  constexpr App() : reset_requested_(0), hang_requested_(0), save_after_cal_(0), stopped_in_(0) {}  // constant: no start-up code
+  constexpr App() : reset_requested_(0), hang_requested_(0), save_after_cal_(0), stopped_in_(0), tune_refused_(0) {}  // constant: no start-up code
 };
 
 }  // namespace lm

@@ -345,8 +345,12 @@ void Commands::say_stopped(App& app) {
     }
     case Stop::TuneDone: {
       const RelayTune& r = app.pilot_.tune();
-      t.put_flash(LM_F("OK tune Ku="));
+      t.put_flash(app.tune_refused_ ? LM_F("ERR tune Ku=") : LM_F("OK tune Ku="));
       t.put_fixed(r.ku_milli(), 3).format(LM_F(" Tu=%ums:"), r.tu_ms());
+      if (app.tune_refused_) {
+        t.put_flash(LM_F(" gains outside kp/ki/kd's ranges; gains unchanged"));
+        return send(t);
+      }
       for (uint8_t i = static_cast<uint8_t>(Param::Kp); i <= static_cast<uint8_t>(Param::Kd); ++i)
         param_format(t.put(' '), app.settings_, i);
       t.put_flash(LM_F(" (save to keep)"));

@@ -79,13 +79,15 @@ bool Console::continue_listing(const Settings& s) {
       send(t);
       continue;
     }
-    const bool dump = listing_ == Listing::StreamDump;
-    listing_ = Listing::None;
-    if (dump) {
-      // Not retried if the UART stops draining: a repeated half header would garble the log.
-      say(LM_F(LM_TELEMETRY_HEADER));
+    if (listing_ == Listing::Header) {
+      if (board::serial_room() < board::kSerialWriteMax) break;
+      listing_ = Listing::None;
       return true;
     }
+    const bool dump = listing_ == Listing::StreamDump;
+    listing_ = dump ? Listing::Header : Listing::None;
+    // Not retried if the UART stops draining: a repeated half header would garble the log.
+    if (dump) say(LM_F(LM_TELEMETRY_HEADER));
   }
   return false;
 }

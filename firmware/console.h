@@ -31,7 +31,9 @@ void send(Text& t);
 class Console {
  public:
   static constexpr uint8_t kRunRoom = 56;  // TX room before a command runs: replies seldom wait for the UART
-  enum class Listing : uint8_t { None = 0, Params, StreamDump };
+  // Header: the stream dump's header is out; the stream starts once the TX
+  // buffer has drained, so that its first row is not dropped for the header.
+  enum class Listing : uint8_t { None = 0, Params, StreamDump, Header };
 
   bool accepts_input() const { return pending_ == LineReader::Result::None; }
   void feed(uint8_t c, bool lost);  // lost: bytes were dropped before c

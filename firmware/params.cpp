@@ -58,6 +58,7 @@ const ParamInfo kParams[] LM_FLASH = {
     {LM_CFG(search_turn), ParamType::Enum8, EnumId::Turn, 0, 2},
     {LM_CFG(search_timeout_ms), ParamType::U16, EnumId::None, 0, 30000},
     {LM_CFG(watch), ParamType::U8, EnumId::None, 0, 1},
+    {LM_CFG(avoid_align_deg), ParamType::U8, EnumId::None, 0, 180},
     {LM_ROB(spin_slow_ms), ParamType::U16, EnumId::None, 100, 30000},
     {LM_ROB(spin_fast_ms), ParamType::U16, EnumId::None, 100, 30000},
     {LM_ROB(trim_permille), ParamType::S16, EnumId::None, -500, 500},

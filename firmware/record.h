@@ -31,7 +31,7 @@
 
 namespace lm {
 
-constexpr uint8_t kRecordVersion = 5;
+constexpr uint8_t kRecordVersion = 6;
 constexpr uint8_t kRecordHeader = 5;
 constexpr uint8_t kRecordMaxSize = 128;  // also the distance between the two copies
 constexpr uint8_t kRecordCopies = 2;

@@ -3,8 +3,12 @@
 
 add_library(lm_avr_mcu INTERFACE)
 # Size flags, measured on linemaster.elf (docs/size.md): link-time optimisation
-# and shared prologues/epilogues (-mcall-prologues) are the big ones.
+# and shared prologues/epilogues (-mcall-prologues) are the big ones; then
+# -finline-limit=3 (LTO pasted mid-sized functions into main: -318 B),
+# -mstrict-X (-226 B), -fno-move-loop-invariants and -fno-tree-loop-ivcanon
+# (-42 B each), measured one at a time on the issue-13 firmware.
 set(LM_AVR_SIZE_FLAGS -Os -flto -mcall-prologues -fno-inline-small-functions -mrelax
+                      -finline-limit=3 -mstrict-X -fno-move-loop-invariants -fno-tree-loop-ivcanon
                       -fno-tree-switch-conversion)  # switch tables would live in SRAM
 target_compile_options(lm_avr_mcu INTERFACE
   -mmcu=atmega328p ${LM_AVR_SIZE_FLAGS}

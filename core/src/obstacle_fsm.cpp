@@ -1,5 +1,6 @@
 #include "core/obstacle_fsm.h"
 
+#include "core/compiler.h"
 #include "core/fixed_point.h"
 #include "core/robot_model.h"
 
@@ -8,6 +9,7 @@ namespace lm {
 const char* avoid_phase_name(AvoidPhase p) {
   switch (p) {
     case AvoidPhase::Stop: return "stop";
+    case AvoidPhase::Align: return "align";
     case AvoidPhase::Reverse: return "reverse";
     case AvoidPhase::Turn: return "turn";
     case AvoidPhase::Aside: return "aside";
@@ -67,6 +69,7 @@ uint16_t ObstacleFsm::phase_ticks(uint8_t p) const {
   const Robot& r = *robot_;
   switch (static_cast<AvoidPhase>(p)) {
     case AvoidPhase::Stop: return ms_to_ticks(c.avoid_stop_ms, c.tick_ms);
+    case AvoidPhase::Align: return side_ ? turn_ticks(r, c.avoid_align_deg, c.avoid_turn_pwm, c.tick_ms) : 0;
     case AvoidPhase::Reverse: return move_ticks(r, c.avoid_reverse_mm, c.avoid_pwm, c.tick_ms);
     case AvoidPhase::Turn: return turn_ticks(r, c.avoid_turn_deg, c.avoid_turn_pwm, c.tick_ms);
     case AvoidPhase::Aside: return move_ticks(r, c.avoid_aside_mm, c.avoid_pwm, c.tick_ms);
@@ -78,11 +81,12 @@ uint16_t ObstacleFsm::phase_ticks(uint8_t p) const {
 }
 
 // First phase at or after `from` that lasts at least one tick.
-void ObstacleFsm::begin_phase(uint8_t p) {
+LM_NOINLINE void ObstacleFsm::begin_phase(uint8_t p) {
   uint16_t n = 0;
   while (p < static_cast<uint8_t>(AvoidPhase::Done) && (n = phase_ticks(p)) == 0) ++p;
   phase_ = static_cast<AvoidPhase>(p);
   phase_left_ = n;
+  spin_left_ = side_ > 0;  // ALIGN turns toward the line (no other AVOID phase uses it)
 }
 
 bool ObstacleFsm::count_lost(bool seen) {
@@ -95,7 +99,9 @@ bool ObstacleFsm::count_lost(bool seen) {
 }
 
 FsmOutput ObstacleFsm::step(const FsmInputs& in) {
-  if (in.line_seen && in.line_error_permille != 0) last_side_ = in.line_error_permille > 0 ? 1 : -1;
+  const int16_t e = in.line_error_permille;
+  side_ = e > 0 ? 1 : (e < 0 ? -1 : 0);
+  if (in.line_seen && side_) last_side_ = side_;
   entered_ = false;
   GiveUp gave_up = GiveUp::None;
   const uint8_t near = in.obstacle_count;
@@ -111,6 +117,9 @@ FsmOutput ObstacleFsm::step(const FsmInputs& in) {
       else if (count_lost(in.line_seen)) enter(State::Search);
       break;
     case State::Avoid:
+      // ALIGN ends when the line is between the sensors or has crossed to the
+      // other side (and is not begun when it is between them).
+      if (phase_ == AvoidPhase::Align && (side_ == 0 || (side_ > 0) != spin_left_)) phase_left_ = 0;
       if (phase_left_ == 0) {
         if (phase_ == AvoidPhase::Turn && cfg_->watch && near >= confirm) {
           gave_up = GiveUp::Sonar;
@@ -155,6 +164,7 @@ MotorCommand ObstacleFsm::avoid_command() const {
   const int16_t fwd = cfg_->avoid_pwm;
   switch (phase_) {
     case AvoidPhase::Reverse: return straight(*robot_, static_cast<int16_t>(-fwd));
+    case AvoidPhase::Align: return spin(spin_left_, cfg_->avoid_turn_pwm);
     case AvoidPhase::Turn:
     case AvoidPhase::Return: return spin(phase_ == AvoidPhase::Turn, cfg_->avoid_turn_pwm);
     case AvoidPhase::Aside:

@@ -140,9 +140,11 @@ void Pilot::tick(const PilotInputs& in, PilotOutputs& out) {
       }
       was_following_ = f.follow;
       line_was_seen_ = out.line.seen;
-      // Leaving the line on purpose (AVOID) or having lost it (SEARCH): only a
-      // sensor that sees the line counts as finding it again.
-      if (f.entered && (f.state == State::Search || f.state == State::Avoid)) estimator_.forget();
+      // Leaving the line on purpose (AVOID, from the end of STOP and ALIGN to
+      // its end) or having lost it (SEARCH): only a sensor that sees the line
+      // counts as finding it again.
+      if (f.state == State::Search ? f.entered : f.state == State::Avoid && fsm_.avoid_phase() > AvoidPhase::Align)
+        estimator_.forget();
       if (f.gave_up == GiveUp::Sonar) out.fault = Fault::SonarNear;
       if (f.gave_up != GiveUp::None)
         finish(out, f.gave_up == GiveUp::LineLost ? Stop::LineLost : f.gave_up == GiveUp::Sonar ? Stop::Fault : Stop::Obstacle);

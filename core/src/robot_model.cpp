@@ -1,12 +1,13 @@
 #include "core/robot_model.h"
 
+#include "core/compiler.h"
 #include "core/fixed_point.h"
 
 namespace lm {
 namespace {
 
 // Ticks for `amount` at `rate` units per second; 0xFFFF if it never gets there.
-uint16_t ticks_for(uint32_t amount, int32_t rate_per_s, uint16_t tick_ms) {
+LM_NOINLINE uint16_t ticks_for(uint32_t amount, int32_t rate_per_s, uint16_t tick_ms) {
   if (amount == 0) return 0;
   if (rate_per_s <= 0) return 0xFFFF;
   const uint32_t per_tick_x1000 = static_cast<uint32_t>(rate_per_s) * (tick_ms == 0 ? 1 : tick_ms);
@@ -45,11 +46,10 @@ MotorCommand trimmed(const Robot& r, MotorCommand c) {
 }
 
 int16_t trim_from_wheels(uint32_t left_sum, uint32_t right_sum) {
-  // Scaled down until 2000 x the total fits int32 (AutoCal's sums stay below:
-  // at most 400 ticks of 2 x 255).
-  while (left_sum + right_sum >= (1UL << 20)) {
-    left_sum >>= 1;
-    right_sum >>= 1;
+  // 2000 x the total must fit int32: below 2^20, or 2^24 scaled down once (robot_model.h).
+  if (left_sum + right_sum >= (1UL << 20)) {
+    left_sum >>= 4;
+    right_sum >>= 4;
   }
   const int32_t total = static_cast<int32_t>(left_sum + right_sum);
   if (total == 0) return 0;

@@ -50,6 +50,7 @@ TEST(Config, PaperPresetIsWhatThePaperPrints) {
   EXPECT_EQ(c.search_timeout_ms, 0);
   EXPECT_EQ(c.conditional_integration, 0);
   EXPECT_EQ(c.watch, 0);           // the paper has no sensor watch
+  EXPECT_EQ(c.avoid_align_deg, 0);   // the paper brakes and reverses, no ALIGN
   EXPECT_EQ(c.temperature_dc, 200);
 }
 
@@ -85,13 +86,13 @@ TEST(Config, TunedDiffersFromThePaperAsDocumented) {
   EXPECT_EQ(c.recover_radius_mm, 1200);
   EXPECT_EQ(c.search_timeout_ms, 20000);
   EXPECT_EQ(c.watch, 1);
+  EXPECT_EQ(c.avoid_align_deg, 45);  // paper: 0, no ALIGN
 }
 
 // The EEPROM record is the struct's image: no padding bytes, spare zeroed.
 TEST(Config, PresetsLeaveTheSpareBytesZero) {
   for (const lm::Config& c : {lm::paper_config(), lm::tuned_config()}) {
-    EXPECT_EQ(c.spare[0], 0);
-    EXPECT_EQ(c.spare[1], 0);
+    EXPECT_EQ(c.spare, 0);
   }
   EXPECT_EQ(lm::nominal_robot().spare, 0);
 }

@@ -178,6 +178,43 @@ TEST(ObstacleFsm, AvoidWithBypassPhases) {
   EXPECT_EQ(f.state(), State::Recover);
 }
 
+// ALIGN (tuned: at most 45 deg): after the brake the robot turns toward the
+// line the estimate reports (e > 0: left) until it is between the sensors
+// (e == 0) or has crossed to the other side, then REVERSE. At most 45 deg at
+// turn_pwm 54 on the nominal robot: 25 ticks at 20 ms.
+TEST(ObstacleFsm, AlignTurnsTowardTheLineAfterTheBrake) {
+  struct Case { int16_t e_after_brake; int16_t e_later; int ticks; lm::MotorCommand cmd; };
+  const Case cases[] = {
+      {300, 0, 4, {-54, 54, false}},        // line left: spin left until it is between the sensors
+      {-1000, -200, 25, {54, -54, false}},  // lost right: spin right; still right after 45 deg
+      {500, -300, 4, {-54, 54, false}},     // crossed to the other side: done
+  };
+  for (const auto& c : cases) {
+    auto fp = make_fsm(State::Avoid, lm::tuned_config());
+    auto& f = *fp;
+    for (int k = 0; k < 15; ++k) ASSERT_EQ(f.step(line(true, 0, c.e_after_brake)).command, lm::kBrake) << k;
+    int k = 0;
+    for (; k < 100; ++k) {
+      const lm::FsmOutput out = f.step(line(true, 0, k < 4 ? c.e_after_brake : c.e_later));
+      if (f.avoid_phase() != lm::AvoidPhase::Align) break;
+      ASSERT_EQ(out.command, c.cmd) << c.e_after_brake << " tick " << k;
+    }
+    EXPECT_EQ(k, c.ticks) << c.e_after_brake;  // ALIGN's ticks
+    EXPECT_EQ(f.avoid_phase(), lm::AvoidPhase::Reverse) << c.e_after_brake;
+  }
+}
+
+// The line between the sensors at the end of the brake: no ALIGN at all; and
+// the paper's manoeuvre (align_deg 0) never aligns.
+TEST(ObstacleFsm, NoAlignWhenCentredOrForThePaper) {
+  auto tuned = make_fsm(State::Avoid, lm::tuned_config());
+  for (int k = 0; k < 16; ++k) tuned->step(line(true, 0, 0));
+  EXPECT_EQ(tuned->avoid_phase(), lm::AvoidPhase::Reverse);
+  auto paper = make_fsm(State::Avoid, lm::paper_config());
+  for (int k = 0; k < 21; ++k) paper->step(line(true, 0, 400));
+  EXPECT_EQ(paper->avoid_phase(), lm::AvoidPhase::Reverse);
+}
+
 // Phase lengths from the robot model, for the tuned manoeuvre at 20 ms on the
 // nominal robot: stop 300 ms, reverse 80 mm, turn 90 deg, aside 280 mm,
 // return 90 deg, pass 550 mm.
@@ -425,7 +462,8 @@ TEST(ObstacleFsm, StateNames) {
 
 TEST(ObstacleFsm, AvoidPhaseNames) {
   struct Case { lm::AvoidPhase p; const char* name; };
-  const Case cases[] = {{lm::AvoidPhase::Stop, "stop"},     {lm::AvoidPhase::Reverse, "reverse"},
+  const Case cases[] = {{lm::AvoidPhase::Stop, "stop"},     {lm::AvoidPhase::Align, "align"},
+                        {lm::AvoidPhase::Reverse, "reverse"},
                         {lm::AvoidPhase::Turn, "turn"},     {lm::AvoidPhase::Aside, "aside"},
                         {lm::AvoidPhase::Return, "return"}, {lm::AvoidPhase::Pass, "pass"},
                         {lm::AvoidPhase::Done, "done"}};

@@ -134,7 +134,7 @@ TEST(RobotModel, TrimFromWheelsTable) {
       {100, 0, -500},     // clamped
       {0, 100, 500},
       {0, 0, 0},          // nothing summed: no trim
-      {16777216, 17825792, 60},  // sums past 2^20 are scaled down: the same ratio
+      {4194304, 4456448, 60},    // sums past 2^20 are scaled down: the same ratio
   };
   for (const auto& c : cases) EXPECT_EQ(lm::trim_from_wheels(c.left, c.right), c.trim) << c.left << " " << c.right;
 }

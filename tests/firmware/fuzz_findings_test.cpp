@@ -26,4 +26,22 @@ TEST_F(FuzzFindings, CalAutoEndedByASensorFaultIsAnsweredErr) {
   EXPECT_NE(out.find("ERR cal auto: stopped by that fault"), std::string::npos) << out;
 }
 
+// tests/fuzz/corpus/firmware_console_fuzz/regress-tune-ki-out-of-range: a
+// `tune` whose weave came out fast and small (here the line swaps sensors
+// every 2 ticks: T_u 80 ms) gave Ki = 1.2 K_u / T_u past the parameter's
+// 0..1000, and stored it: the next boot would have refused the whole saved
+// record for that one value. Fixed: the three gains are kept only if all are
+// within their ranges; else "ERR tune ... gains unchanged".
+TEST_F(FuzzFindings, TuneWithGainsOutOfRangeLeavesThemUnchanged) {
+  boot();
+  const std::string ki_before = cmd("get ki");
+  EXPECT_EQ(cmd("tune"), "");
+  std::string out;
+  for (int k = 0; k < 200 && out.find("tune") == std::string::npos; ++k)
+    out += ticks(2, 800, 150) + ticks(2, 150, 800);
+  EXPECT_NE(out.find("ERR tune Ku="), std::string::npos) << out;
+  EXPECT_NE(out.find("gains outside kp/ki/kd's ranges; gains unchanged"), std::string::npos) << out;
+  EXPECT_EQ(cmd("get ki"), ki_before);
+}
+
 }  // namespace

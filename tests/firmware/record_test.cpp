@@ -12,7 +12,7 @@
 namespace {
 
 // CRC of "name@offset:width," over the table; see LayoutPinnedToVersion.
-constexpr uint16_t kLayoutCrc = 55442;
+constexpr uint16_t kLayoutCrc = 64860;
 
 std::vector<uint8_t> encode(const lm::Settings& s, uint8_t generation = 7) {
   lm::RecordEncoder enc;
@@ -209,7 +209,7 @@ TEST(Record, LayoutPinnedToVersion) {
   uint16_t crc = 0xFFFF;
   for (char c : layout) crc = lm::crc16_ccitt(crc, static_cast<uint8_t>(c));
   EXPECT_EQ(sizeof(lm::Settings), 88u);
-  EXPECT_EQ(lm::kRecordVersion, 5);
+  EXPECT_EQ(lm::kRecordVersion, 6);
   EXPECT_EQ(crc, kLayoutCrc) << "Settings layout changed: bump kRecordVersion and update kLayoutCrc";
 }
 
@@ -218,8 +218,7 @@ TEST(Record, LayoutPinnedToVersion) {
 // table does not check on load.
 TEST(Record, EveryPayloadByteIsAParameterOrSpare) {
   std::vector<int> owner(sizeof(lm::Settings), 0);
-  for (size_t b : {offsetof(lm::Settings, config.spare), offsetof(lm::Settings, config.spare) + 1,
-                   offsetof(lm::Settings, robot.spare)})
+  for (size_t b : {offsetof(lm::Settings, config.spare), offsetof(lm::Settings, robot.spare)})
     owner.at(b) = 1;
   for (uint8_t i = 0; i < lm::param_count(); ++i) {
     lm::ParamInfo info;

@@ -122,8 +122,11 @@ TEST_F(FirmwareTest, ObstacleGoneDuringDetectReturnsToFollow) {
   board.command("go");
   board.run_ms(300);
   set_distance(15);
-  // Wait for DETECT, then take the obstacle away.
-  for (int i = 0; i < 40 && state() != "DETECT"; ++i) board.run_ms(10);
+  // Wait for DETECT, then take the obstacle away at once: the next ping
+  // (30 ms after the near one) must already see it gone. (Polled by the
+  // millisecond: at 10 ms steps the second near ping could slip in first,
+  // depending on where the ping fell in the tick.)
+  for (int i = 0; i < 400 && state() != "DETECT"; ++i) board.run_ms(1);
   ASSERT_EQ(state(), "DETECT");
   set_distance(80);
   board.run_ms(300);

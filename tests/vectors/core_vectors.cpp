@@ -206,8 +206,8 @@ void robot_model(VectorSink sink, Rng& rng) {
       h.add(c.right_pwm);
       h.add(c.brake);
       h.add(straight(r, static_cast<int16_t>(rng.range(-255, 255))).right_pwm);
-      // Sums of a few ticks up to long straights (the scaling past 2^20).
-      const int32_t scale = i % 3 == 0 ? 1 : (i % 3 == 1 ? 200 : 40000);
+      // Sums of a few ticks up to the longest straight (the scaling past 2^20, totals below 2^24).
+      const int32_t scale = i % 3 == 0 ? 1 : (i % 3 == 1 ? 200 : 30000);
       h.add(trim_from_wheels(static_cast<uint32_t>(rng.range(0, 255)) * static_cast<uint32_t>(scale),
                              static_cast<uint32_t>(rng.range(0, 255)) * static_cast<uint32_t>(scale)));
     }

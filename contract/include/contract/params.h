@@ -50,6 +50,7 @@
   X(SearchDir, "search_dir")     \
   X(SearchMs, "search_ms")       \
   X(Watch, "watch")              \
+  X(AlignDeg, "align_deg")       \
   X(SpinMs, "spin_ms")           \
   X(SpinFastMs, "spin_fast_ms")  \
   X(Trim, "trim")                \

@@ -40,7 +40,8 @@ struct Config {
   uint16_t obstacle_mm;       // an echo closer than this is "near" (paper 20 cm)
   int16_t temperature_dc;     // air temperature for v(T), 0.1 degC (default 20.0 degC)
   // --- AVOID manoeuvre, phases in this order (AvoidPhase); 0 skips a phase ------
-  //     stop: brake (ms); reverse (mm) at avoid_pwm; turn: spin left (deg) at
+  //     stop: brake (ms), then align: turn toward the line until it is between
+  //     the sensors (at most avoid_align_deg); reverse (mm) at avoid_pwm; turn: spin left (deg) at
   //     avoid_turn_pwm; aside: forward (mm); return: spin right (deg); pass:
   //     forward alongside the box (mm). Distances and angles become ticks through
   //     the robot's own turn timing (RobotModel, measured by `cal auto`).
@@ -83,7 +84,8 @@ struct Config {
   uint8_t search_pwm;         // SEARCH spin duty (paper 100)
   TurnDir search_turn;
   uint8_t watch;              // 1: stop on a sensor fault (SensorWatch); 0: the paper (no watch)
-  uint8_t spare[2];           // keeps the size a multiple of 4 (no padding on the host); 0
+  uint8_t avoid_align_deg;    // AVOID's STOP ends turning toward the line, by at most this (0: not; the paper)
+  uint8_t spare;              // keeps the size a multiple of 4 (no padding on the host); 0
 };
 static_assert(sizeof(Config) == 4 * 4 + 14 * 2 + 24, "Config has no padding (ordered by size)");
 
@@ -161,7 +163,8 @@ constexpr Config paper_config() {
       100,                   // search_pwm
       TurnDir::LastSeen,     // search_turn
       0,                     // watch
-      {0, 0},                // spare
+      0,                     // avoid_align_deg
+      0,                     // spare
   };
 }
 
@@ -214,7 +217,8 @@ constexpr Config tuned_config() {
       100,                   // search_pwm
       TurnDir::LastSeen,     // search_turn
       1,                     // watch                     paper: 0; stop on a broken sensor (docs/faults.md)
-      {0, 0},                // spare
+      45,                    // avoid_align_deg           paper: 0; the manoeuvre starts square to the line
+      0,                     // spare
   };
 }
 

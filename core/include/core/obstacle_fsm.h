@@ -25,7 +25,10 @@
 // estimator forget the line, so only a sensor that sees it counts.)
 //
 // Outputs per state: FOLLOW and DETECT drive with the line controller
-// (follow = true); AVOID runs STOP (brake, ms), REVERSE (mm), TURN (spin
+// (follow = true); AVOID runs STOP (brake, ms), ALIGN (spin toward the line
+// until the estimate says it is between the sensors or has crossed to the
+// other side, at most align_deg: the manoeuvre starts square to the line,
+// not turned as the weave left it at the brake), REVERSE (mm), TURN (spin
 // left, deg), ASIDE (forward, mm), RETURN (spin right, deg), PASS (forward,
 // mm), skipping 0 phases, straight phases trimmed (robot_model.h); RECOVER
 // curls a spiral whose radius grows linearly to recover_radius_mm; SEARCH
@@ -47,7 +50,7 @@ namespace lm {
 
 // lm::State and its printed names: contract/states.h.
 
-enum class AvoidPhase : uint8_t { Stop = 0, Reverse, Turn, Aside, Return, Pass, Done };
+enum class AvoidPhase : uint8_t { Stop = 0, Align, Reverse, Turn, Aside, Return, Pass, Done };
 const char* avoid_phase_name(AvoidPhase p);
 
 // Why the supervisor stopped the robot by itself.
@@ -104,7 +107,8 @@ class ObstacleFsm {
   uint8_t lost_ = 0;
   uint8_t tries_ = 0;         // AVOID entries since the last clear ping while following
   int8_t last_side_ = 0;      // +1 line last seen left, -1 right
-  bool spin_left_ = false;    // chosen on SEARCH / RECOVER entry
+  int8_t side_ = 0;           // this tick's error: +1 line left, -1 right, 0 between (or none)
+  bool spin_left_ = false;    // chosen on SEARCH / RECOVER entry, and for ALIGN
   bool entered_ = false;
 };
 

@@ -34,7 +34,8 @@ inline MotorCommand straight(const Robot& r, int16_t pwm) { return trimmed(r, Mo
 // The trim that drives straight with the wheel duties a line-following run
 // gave on a straight, summed over whole steering cycles (the robot's heading
 // the same at both ends): left/right = (1 - t/2)/(1 + t/2), so
-// t = 2 (right - left) / (left + right), in permille, within +-500.
+// t = 2 (right - left) / (left + right), in permille, within +-500. The sums
+// must total below 2^24 (AutoCal's: at most 4 s of 1 ms ticks, 4000 x 2 x 255).
 int16_t trim_from_wheels(uint32_t left_sum, uint32_t right_sum);
 
 }  // namespace lm
