@@ -86,7 +86,7 @@ TEST(Config, TunedDiffersFromThePaperAsDocumented) {
   EXPECT_EQ(c.recover_radius_mm, 1200);
   EXPECT_EQ(c.search_timeout_ms, 20000);
   EXPECT_EQ(c.watch, 1);
-  EXPECT_EQ(c.avoid_align_deg, 45);  // paper: 0, no ALIGN
+  EXPECT_EQ(c.avoid_align_deg, 0);   // as the paper: ALIGN is for PWM 255 (docs/configurations.md)
 }
 
 // The EEPROM record is the struct's image: no padding bytes, spare zeroed.

@@ -178,7 +178,7 @@ TEST(ObstacleFsm, AvoidWithBypassPhases) {
   EXPECT_EQ(f.state(), State::Recover);
 }
 
-// ALIGN (tuned: at most 45 deg): after the brake the robot turns toward the
+// ALIGN (align_deg 45, as docs/configurations.md advises at PWM 255): after the brake the robot turns toward the
 // line the estimate reports (e > 0: left) until it is between the sensors
 // (e == 0) or has crossed to the other side, then REVERSE. At most 45 deg at
 // turn_pwm 54 on the nominal robot: 25 ticks at 20 ms.
@@ -189,8 +189,10 @@ TEST(ObstacleFsm, AlignTurnsTowardTheLineAfterTheBrake) {
       {-1000, -200, 25, {54, -54, false}},  // lost right: spin right; still right after 45 deg
       {500, -300, 4, {-54, 54, false}},     // crossed to the other side: done
   };
+  lm::Config cfg = lm::tuned_config();
+  cfg.avoid_align_deg = 45;
   for (const auto& c : cases) {
-    auto fp = make_fsm(State::Avoid, lm::tuned_config());
+    auto fp = make_fsm(State::Avoid, cfg);
     auto& f = *fp;
     for (int k = 0; k < 15; ++k) ASSERT_EQ(f.step(line(true, 0, c.e_after_brake)).command, lm::kBrake) << k;
     int k = 0;
@@ -205,14 +207,19 @@ TEST(ObstacleFsm, AlignTurnsTowardTheLineAfterTheBrake) {
 }
 
 // The line between the sensors at the end of the brake: no ALIGN at all; and
-// the paper's manoeuvre (align_deg 0) never aligns.
+// align_deg 0 (the paper's, and tuned's default) never aligns.
 TEST(ObstacleFsm, NoAlignWhenCentredOrForThePaper) {
-  auto tuned = make_fsm(State::Avoid, lm::tuned_config());
+  lm::Config cfg = lm::tuned_config();
+  cfg.avoid_align_deg = 45;
+  auto tuned = make_fsm(State::Avoid, cfg);
   for (int k = 0; k < 16; ++k) tuned->step(line(true, 0, 0));
   EXPECT_EQ(tuned->avoid_phase(), lm::AvoidPhase::Reverse);
   auto paper = make_fsm(State::Avoid, lm::paper_config());
   for (int k = 0; k < 21; ++k) paper->step(line(true, 0, 400));
   EXPECT_EQ(paper->avoid_phase(), lm::AvoidPhase::Reverse);
+  auto shipped = make_fsm(State::Avoid, lm::tuned_config());
+  for (int k = 0; k < 16; ++k) shipped->step(line(true, 0, 400));
+  EXPECT_EQ(shipped->avoid_phase(), lm::AvoidPhase::Reverse);
 }
 
 // Phase lengths from the robot model, for the tuned manoeuvre at 20 ms on the

@@ -217,7 +217,7 @@ constexpr Config tuned_config() {
       100,                   // search_pwm
       TurnDir::LastSeen,     // search_turn
       1,                     // watch                     paper: 0; stop on a broken sensor (docs/faults.md)
-      45,                    // avoid_align_deg           paper: 0; the manoeuvre starts square to the line
+      0,                     // avoid_align_deg           45 helps at PWM 255 only (docs/configurations.md)
       0,                     // spare
   };
 }
