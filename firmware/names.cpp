@@ -13,7 +13,8 @@ LM_FLASH_STRING(kLoadResults, "ok\0empty\0bad-magic\0bad-version\0bad-length\0ba
 LM_FLASH_STRING(kFaults,
                 "-\0left IR at the rail\0right IR at the rail\0left IR stuck\0right IR stuck\0"
                 "left IR noisy\0right IR noisy\0steering saturated (a stalled motor or a stuck sensor)\0"
-                "sonar not answering\0sonar stuck near (still ahead after turning away)");
+                "sonar not answering\0sonar stuck near (still ahead after turning away)\0"
+                "line lost 5 times in 5 s");
 
 }  // namespace
 
@@ -21,7 +22,7 @@ const char* run_state_flash_name(RunState s) { return flash_string_at(kRunStates
 
 const char* state_flash_name(State s, bool running) { return run_state_flash_name(run_state(s, running)); }
 
-const char* fault_flash_name(Fault f) { return flash_string_at(kFaults, static_cast<uint8_t>(f), 10); }
+const char* fault_flash_name(Fault f) { return flash_string_at(kFaults, static_cast<uint8_t>(f), 11); }
 
 const char* cal_status_flash_name(CalStatus s) { return flash_string_at(kCalStatus, static_cast<uint8_t>(s), 6); }
 

@@ -9,7 +9,7 @@ add_library(lm_avr_mcu INTERFACE)
 # (-42 B each), measured one at a time on the issue-13 firmware.
 set(LM_AVR_SIZE_FLAGS -Os -flto -mcall-prologues -fno-inline-small-functions -mrelax
                       -finline-limit=3 -mstrict-X -fno-move-loop-invariants -fno-tree-loop-ivcanon
-                      -fno-tree-switch-conversion)  # switch tables would live in SRAM
+                      -fno-tree-switch-conversion -fno-tree-dominator-opts -fno-tree-vrp -fno-shrink-wrap)  # switch tables would live in SRAM
 target_compile_options(lm_avr_mcu INTERFACE
   -mmcu=atmega328p ${LM_AVR_SIZE_FLAGS}
   -ffunction-sections -fdata-sections

@@ -1,5 +1,6 @@
 #include "core/line_estimator.h"
 
+#include "core/compiler.h"
 #include "core/fixed_point.h"
 
 namespace lm {
@@ -22,9 +23,17 @@ static uint8_t ticks_of(uint16_t ms, uint16_t tick_ms) {
   return t > 255 ? 255 : (t == 0 ? 1 : static_cast<uint8_t>(t));
 }
 
-void LineEstimator::configure(LineMode mode, const Calibration& cal, uint16_t tick_ms) {
+LM_NOINLINE void LineEstimator::configure(LineMode mode, const Calibration& cal, uint16_t tick_ms, uint8_t base_pwm) {
   mode_ = mode;
-  between_limit_ = ticks_of(kBetweenMs, tick_ms);
+  // x (255 / base)^2, at most kBetweenMaxMs; each step clamped to 255 ticks, so x 255 fits 16 bits.
+  const uint8_t most = ticks_of(kBetweenMaxMs, tick_ms);
+  const uint8_t base = base_pwm == 0 ? 1 : base_pwm;
+  uint16_t between = ticks_of(kBetweenMs, tick_ms);
+  for (uint8_t k = 0; k < 2; ++k) {
+    between = static_cast<uint16_t>(between * kBetweenPwm / base);
+    if (between > most) between = most;
+  }
+  between_limit_ = static_cast<uint8_t>(between);
   start_limit_ = ticks_of(kStartMs, tick_ms);
   cal_ = &cal;
   scale_l_ = blackness_scale(cal.left);
@@ -103,7 +112,9 @@ LineReading LineEstimator::update_weighted(uint16_t left_adc, uint16_t right_adc
   if (tracked_ && !went_out && between_ < (confirmed_ ? between_limit_ : start_limit_)) {
     r.error_permille = 0;
     r.seen = true;
-    ++between_;
+    // A sensor grey with the line's edge: it is still there, between them.
+    if (confirmed_ && (black_l >= kNearPermille || black_r >= kNearPermille)) between_ = 0;
+    else ++between_;
     return r;
   }
   tracked_ = false;  // lost: beyond the sensor, so turn harder than for a line under it

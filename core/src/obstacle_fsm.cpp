@@ -111,7 +111,9 @@ FsmOutput ObstacleFsm::step(const FsmInputs& in) {
   switch (state_) {
     case State::Follow:
     case State::Detect:
-      if (in.obstacle_clear) tries_ = 0;
+      // Clear after kClearMs of FOLLOW: past the box. Back on the line before it
+      // (the manoeuvre fell short) the next DETECT comes sooner: one more try.
+      if (in.obstacle_clear && state_ == State::Follow && ticks_ >= ms_to_ticks(kClearMs, cfg_->tick_ms)) tries_ = 0;
       if (state_ == State::Follow ? near >= detect : near >= confirm) enter(state_ == State::Follow ? State::Detect : State::Avoid);
       else if (state_ == State::Detect && near == 0) enter(State::Follow);
       else if (count_lost(in.line_seen)) enter(State::Search);

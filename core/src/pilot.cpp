@@ -7,7 +7,7 @@ namespace lm {
 void Pilot::configure(const Config& cfg, const Calibration& cal, const Robot& robot) {
   cfg_ = &cfg;
   speed_cm_s_ = speed_of_sound_cm_s(cfg.temperature_dc);
-  estimator_.configure(cfg.line_mode, cal, cfg.tick_ms);
+  estimator_.configure(cfg.line_mode, cal, cfg.tick_ms, cfg.base_pwm);
   fsm_.configure(cfg, robot);
   // Kp and Ki scale with the speed (gain_ref_pwm): the same steering per
   // distance travelled, so the same path, at any base_pwm (docs/configurations.md).
@@ -123,6 +123,7 @@ void Pilot::tick(const PilotInputs& in, PilotOutputs& out) {
   out.fault = Fault::None;
   out.command = kCoast;
   out.state = fsm_.state();
+  bool lost_now = false;  // SEARCH entered this tick
 
   switch (mode_) {
     case Mode::Idle: break;
@@ -132,6 +133,7 @@ void Pilot::tick(const PilotInputs& in, PilotOutputs& out) {
       const FsmOutput f = fsm_.step(FsmInputs{out.line.seen, out.line.error_permille, debounce_.count(),
                                               debounce_.last_clear()});
       out.state = f.state;
+      lost_now = f.state == State::Search && f.entered;
       if (f.follow) {
         // FOLLOW -> DETECT keeps following: reset the controller only when following resumes.
         follow(out, cfg_->base_pwm, !was_following_, out.line.seen && !line_was_seen_);
@@ -154,9 +156,12 @@ void Pilot::tick(const PilotInputs& in, PilotOutputs& out) {
   if (mode_ != Mode::Idle && cfg_->watch) {
     const int16_t dl = out.command.left_pwm, dr = out.command.right_pwm;
     const int16_t diff = dl > dr ? static_cast<int16_t>(dl - dr) : static_cast<int16_t>(dr - dl);
-    out.fault = watch_.tick(in.left_adc, in.right_adc, n, estimator_.calibration(), out.u_pwm, mode_ == Mode::Follow && was_following_,
-                            // not while `cal auto` spins: its levels are not known yet
-                            diff >= SensorWatch::kTurningPwm && mode_ != Mode::AutoCal, in.echo_count, faulted);
+    uint8_t flags = 0;
+    if (mode_ == Mode::Follow && was_following_) flags |= SensorWatch::kFollowing;
+    // not while `cal auto` spins: its levels are not known yet
+    if (diff >= SensorWatch::kTurningPwm && mode_ != Mode::AutoCal) flags |= SensorWatch::kTurning;
+    if (lost_now) flags |= SensorWatch::kLost;
+    out.fault = watch_.tick(in.left_adc, in.right_adc, n, estimator_.calibration(), out.u_pwm, flags, in.echo_count, faulted);
     if (out.fault != Fault::None) finish(out, Stop::Fault);
   }
   out.shown = shown();

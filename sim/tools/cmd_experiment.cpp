@@ -78,10 +78,13 @@ int rerun_trial(ExperimentArgs& a) {
   const size_t colon = a.trial.rfind(':');
   if (colon == std::string::npos) throw SimError("--trial: expected GROUP:INDEX, e.g. tracking/tuned/pid:3");
   const std::string name = a.trial.substr(0, colon);
-  const size_t index = std::stoul(a.trial.substr(colon + 1));
+  const std::string digits = a.trial.substr(colon + 1);
+  if (digits.empty() || digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos)
+    throw SimError("--trial " + a.trial + ": expected a trial number after the colon, got '" + digits + "'");
+  const size_t index = std::stoul(digits);
   std::vector<experiment::ConfigRef> configs;
   for (const std::string& c : a.o.configs) configs.push_back(experiment::resolve_config(c));
-  experiment::Protocol p = a.o.quick ? experiment::Protocol::quick_protocol() : experiment::Protocol::full();
+  const experiment::Protocol p = experiment::protocol_for(a.o);  // --trials as the session reads it
   experiment::Plan plan = experiment::plan_experiment(a.o.experiment, p, configs, a.o.elf, a.o.seed, a.o.robot_json);
   const experiment::Group* g = plan.find(name);
   if (!g) {
@@ -90,7 +93,8 @@ int rerun_trial(ExperimentArgs& a) {
     throw SimError("--trial: no group '" + name + "' in experiment " + a.o.experiment + "; groups:" + names);
   }
   if (index >= g->trials.size())
-    throw SimError("--trial: " + name + " has " + std::to_string(g->trials.size()) + " trials");
+    throw SimError("--trial: " + name + " has " + std::to_string(g->trials.size()) + " trials (0.." +
+                   std::to_string(g->trials.size() - 1) + "; --trials N for more)");
   const experiment::TrialSpec& spec = g->trials[index];
   twin::TwinOptions o = experiment::twin_options(spec);
   o.eeprom = experiment::calibrate_trial(spec).eeprom;  // as the session does: calibrated once, saved

@@ -17,7 +17,7 @@ struct FaultsArgs {
   faults::MatrixOptions o;
   std::string config, md;
   bool json = false, quiet = false;
-  std::vector<std::string> argv;
+  std::vector<std::string> argv, cells;
 };
 
 std::string command_line(const FaultsArgs& a) {
@@ -28,6 +28,7 @@ std::string command_line(const FaultsArgs& a) {
 
 int run(FaultsArgs& a) {
   if (!a.config.empty()) a.o.configs = {a.config};
+  for (const std::string& c : a.cells) a.o.only.push_back(faults::parse_cell(c));
   if (!a.md.empty()) {
     std::ofstream probe(a.md, std::ios::app);
     if (!probe) throw SimError(a.md + ": cannot write the report there");
@@ -59,6 +60,9 @@ Command add_faults(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "faults", "failure-injection matrix: sensors, motors, battery, MCU and serial faults in FOLLOW and AVOID");
   sub->add_flag("--quick", a->o.quick, "a subset of the cells (sensor, battery, MCU and serial faults), for the test suite");
+  sub->add_option("--cell", a->cells, "run only this cell, UNIT:MODE:DURING (motor_left:stalled:FOLLOW); repeatable");
+  sub->add_option("--runs", a->o.runs_dir,
+                  "write each cell's run (telemetry.log, path.csv, path.png) under DIR/<config>/<unit>-<mode>-<during>/");
   sub->add_option("--config", a->config, "run one configuration: tuned or paper (default: both)")
       ->check(CLI::IsMember({"tuned", "paper"}));
   a->o.jobs = experiment::default_jobs();

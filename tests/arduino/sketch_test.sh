@@ -6,7 +6,9 @@
 #       arduino:avr:nano) twice: OUT/stock with the core as installed, and
 #       OUT/local with arduino/platform.local.txt beside its platform.txt (what
 #       docs/arduino.md tells users to do). Passes when both compile and link
-#       (a sketch that is only too big passes here; `fits` judges that), the
+#       (a sketch that is only too big passes here; `fits` judges that; the
+#       stock build may also be too big for the chip's 32 KB, which the linker
+#       refuses: reported, not failed), the
 #       local build really used the file's flags, none of the Arduino core is
 #       linked (no setup/loop, Serial, millis or Timer0 interrupt of its own)
 #       and the interrupt vectors are those of MAKE_ELF.
@@ -58,6 +60,13 @@ compile)
     echo "--- IDE build '$build'${local_file:+ (with arduino/platform.local.txt)}:"
     "$src/arduino/verify.sh" "$sketch" "$out/$build" atmega328 $local_file
     elf=$out/$build/LineMaster.ino.elf
+    over=$(sed -nE "s/.*region .text' overflowed by ([0-9]+) bytes.*/\1/p" "$out/$build/verify.log" | head -1)
+    if [ ! -f "$elf" ] && [ $build = stock ] && [ -n "$over" ]; then
+      # Too big even for the chip's 32 KB: the IDE says so and refuses, as it refuses one over
+      # the Nano's 30 720 B ("Sketch too big"). What users do about it is the local build.
+      echo "too big:      $over B over the ATmega328P's 32 768 B, so the linker refuses it (the IDE: 'Error compiling')"
+      continue
+    fi
     if [ ! -f "$elf" ]; then
       grep -E 'error:|undefined reference|multiple definition' "$out/$build/verify.log" | head -40
       fail "the sketch did not compile ($build; log: $out/$build/verify.log)"
@@ -82,7 +91,8 @@ fits)
   done
   echo "--- the IDE as installed:"
   ide_report "$out/stock"
-  grep -q '^Sketch too big' "$out/stock/verify.log" &&
+  grep -E "region .text' overflowed by" "$out/stock/verify.log" | sed 's/.*ld: //' | head -1
+  grep -qE "^Sketch too big|region .text' overflowed" "$out/stock/verify.log" &&
     echo "NOTE: with the IDE's own flags the sketch is too big; docs/arduino.md has users add arduino/platform.local.txt"
   echo "--- with arduino/platform.local.txt:"
   ide_report "$out/local"

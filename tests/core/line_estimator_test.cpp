@@ -5,7 +5,7 @@
 namespace {
 
 constexpr uint16_t kTickMs = 20;  // tuned: 50 Hz
-constexpr int kBetweenTicks = lm::LineEstimator::kBetweenMs / kTickMs;  // 100
+constexpr int kBetweenTicks = lm::LineEstimator::kBetweenMs / kTickMs;  // 30
 constexpr int kStartTicks = lm::LineEstimator::kStartMs / kTickMs;      // 15
 
 const lm::Calibration& cal() {
@@ -106,7 +106,7 @@ TEST(LineEstimator, WeightedStartsBetweenThenTimesOutAfterStartMs) {
 // Once a sensor has seen the line, both-white counts as between for kBetweenMs.
 TEST(LineEstimator, WeightedBetweenLastsBetweenMsOnceSeen) {
   struct Case { uint16_t tick_ms; int ticks; };
-  const Case cases[] = {{10, 200}, {20, 100}, {50, 40}, {100, 20}, {1000, 2}};
+  const Case cases[] = {{10, 60}, {20, 30}, {50, 12}, {100, 6}, {1000, 1}};
   for (const auto& c : cases) {
     lm::LineEstimator est;
     est.configure(lm::LineMode::Weighted, cal(), c.tick_ms);
@@ -115,6 +115,43 @@ TEST(LineEstimator, WeightedBetweenLastsBetweenMsOnceSeen) {
     for (int i = 0; i < c.ticks; ++i) ASSERT_TRUE(est.update(100, 100).seen) << c.tick_ms << " ms, tick " << i;
     EXPECT_FALSE(est.update(100, 100).seen) << c.tick_ms << " ms";
   }
+}
+
+// The between time grows as (255 / base_pwm)^2 up to kBetweenMaxMs: the
+// robot drives the same distance at any speed before a guess expires, and a
+// slow one on a well-trimmed straight keeps the line between its sensors for
+// seconds.
+TEST(LineEstimator, WeightedBetweenTimeScalesWithTheSpeed) {
+  struct Case { uint8_t base_pwm; uint16_t tick_ms; int ticks; };
+  const Case cases[] = {{255, 20, 30}, {200, 20, 48}, {150, 20, 86}, {100, 20, 100}, {60, 20, 100},
+                        {0, 20, 100},  {150, 10, 173}, {255, 50, 12}, {100, 10, 200}};
+  for (const auto& c : cases) {
+    lm::LineEstimator est;
+    est.configure(lm::LineMode::Weighted, cal(), c.tick_ms, c.base_pwm);
+    est.reset();
+    est.update(340, 100);  // confirmed
+    for (int i = 0; i < c.ticks; ++i) ASSERT_TRUE(est.update(100, 100).seen) << int(c.base_pwm) << " " << i;
+    EXPECT_FALSE(est.update(100, 100).seen) << int(c.base_pwm) << " at " << c.tick_ms << " ms";
+  }
+}
+
+// A sensor grey with the line's edge (kNearPermille of the contrast or more,
+// under kSeenPermille) says the line is still there: the between count starts
+// again, so a robot running straight with the line between its sensors keeps
+// it however long the straight; a floor white on both for kBetweenMs is lost.
+TEST(LineEstimator, WeightedGreyEdgeKeepsTheLineBetween) {
+  lm::LineEstimator est;
+  est.configure(lm::LineMode::Weighted, cal(), kTickMs);
+  est.reset();
+  ASSERT_TRUE(est.update(340, 100).seen);  // confirmed (300 permille)
+  // 100 + 80 = 100 permille of 800: grey enough; 100 + 79 is not.
+  for (int k = 0; k < 10 * kBetweenTicks; ++k) {
+    const lm::LineReading r = k % 2 ? est.update(180, 100) : est.update(100, 180);
+    ASSERT_TRUE(r.seen) << k;
+    ASSERT_EQ(r.error_permille, 0) << k;
+  }
+  for (int i = 0; i < kBetweenTicks; ++i) ASSERT_TRUE(est.update(179, 100).seen) << i;
+  EXPECT_FALSE(est.update(100, 179).seen);
 }
 
 // A touch restarts the between count.

@@ -383,27 +383,35 @@ TEST(ObstacleFsm, Row12_GiveUpOnTheEntryOfTheThirdTry) {
 }
 
 // Tries count AVOID entries: AVOID -> RECOVER -> FOLLOW -> DETECT -> AVOID keeps
-// counting; a clear ping while following starts the count again.
-TEST(ObstacleFsm, TriesStartAgainOnAClearPingWhileFollowing) {
+// counting; a clear ping once FOLLOW has lasted kClearMs starts the count
+// again. A clear ping sooner does not: back on the line before the box (the
+// manoeuvre fell short), the robot meets it again within a second or two.
+TEST(ObstacleFsm, TriesStartAgainOnAClearPingAfterClearMsOfFollowing) {
   lm::Config c = lm::paper_config();
   c.avoid_tries = 1;
-  for (const bool clear_ping : {false, true}) {
+  const int clear_ticks = lm::ObstacleFsm::kClearMs / c.tick_ms;
+  struct Case { int follow_ticks; bool clear_ping; bool again; };
+  const Case cases[] = {{0, false, false}, {1, true, false}, {clear_ticks - 2, true, false},
+                        {clear_ticks - 1, true, true}, {clear_ticks + 50, false, false}, {clear_ticks + 50, true, true}};
+  for (const Case& k : cases) {
     auto fp = make_fsm(State::Avoid, c);
     auto& f = *fp;
     ASSERT_EQ(ticks_until_leaving(f, line(false, 0)), 59);  // manoeuvre done, clear: RECOVER
     ASSERT_EQ(f.step(line(true, 0, 100)).state, State::Follow);
+    for (int i = 0; i < k.follow_ticks; ++i) ASSERT_EQ(f.step(line(true)).state, State::Follow);
     ASSERT_EQ(f.avoid_tries(), 1);
-    f.step(line(true, 0, 0, clear_ping));
-    EXPECT_EQ(f.avoid_tries(), clear_ping ? 0 : 1);
+    f.step(line(true, 0, 0, k.clear_ping));
+    EXPECT_EQ(f.avoid_tries(), k.again ? 0 : 1) << k.follow_ticks << " " << k.clear_ping;
     ASSERT_EQ(f.step(line(true, 3)).state, State::Detect);
     const lm::FsmOutput out = f.step(line(true, 5));
     ASSERT_EQ(out.state, State::Avoid);
-    EXPECT_EQ(out.gave_up, clear_ping ? lm::GiveUp::None : lm::GiveUp::Obstacle) << clear_ping;
+    EXPECT_EQ(out.gave_up, k.again ? lm::GiveUp::None : lm::GiveUp::Obstacle) << k.follow_ticks << " " << k.clear_ping;
   }
 }
 
-// A clear ping in DETECT counts too; start() always starts the count again.
-TEST(ObstacleFsm, TriesResetInDetectAndOnStart) {
+// A clear ping in DETECT does not count (DETECT -> FOLLOW starts FOLLOW's time
+// again); start() always starts the count again.
+TEST(ObstacleFsm, TriesKeptInDetectResetOnStart) {
   lm::Config c = lm::paper_config();
   c.avoid_tries = 1;
   auto fp = make_fsm(State::Avoid, c);
@@ -414,8 +422,14 @@ TEST(ObstacleFsm, TriesResetInDetectAndOnStart) {
   EXPECT_EQ(f.avoid_tries(), 1);
   ticks_until_leaving(f, line(false, 0));
   f.step(line(true));
+  for (int i = 0; i < 200; ++i) f.step(line(true));
   ASSERT_EQ(f.step(line(true, 3)).state, State::Detect);
   f.step(line(true, 3, 0, true));  // DETECT, a clear ping (window mode: near still counted)
+  EXPECT_EQ(f.avoid_tries(), 1);
+  ASSERT_EQ(f.step(line(true, 0)).state, State::Follow);  // near 0: back to FOLLOW, its time from 0
+  f.step(line(true, 0, 0, true));
+  EXPECT_EQ(f.avoid_tries(), 1);
+  f.start(State::Follow);
   EXPECT_EQ(f.avoid_tries(), 0);
 }
 

@@ -15,6 +15,7 @@ struct Tick {
   bool turning = false;
   uint8_t pings = 0;
   uint8_t faulted = 0;
+  bool lost = false;  // SEARCH entered this tick
 };
 
 // Five samples around v: a live sensor's few LSB of noise.
@@ -39,7 +40,11 @@ struct Watch {
     w.reset();
   }
   lm::Calibration cal = lm::default_calibration();  // thresholds 475
-  Fault tick(const Tick& t) { return w.tick(t.left, t.right, 5, cal, t.u_pwm, t.following, t.turning, t.pings, t.faulted); }
+  Fault tick(const Tick& t) { return w.tick(t.left, t.right, 5, cal, t.u_pwm, flags(t), t.pings, t.faulted); }
+  static uint8_t flags(const Tick& t) {
+    return static_cast<uint8_t>((t.following ? lm::SensorWatch::kFollowing : 0) | (t.turning ? lm::SensorWatch::kTurning : 0) |
+                                (t.lost ? lm::SensorWatch::kLost : 0));
+  }
   // Ticks until a fault (or max); -1 if none. *f receives it.
   int ticks_until_fault(const Tick& t, Fault* f, int max = 2000) {
     for (int k = 1; k <= max; ++k)
@@ -125,26 +130,46 @@ TEST(SensorWatch, StillWhileThePartnerSwingsIsStuck) {
 }
 
 // A sensor that reads black (at or above its threshold) through a second of
-// turning is stuck, whatever its noise: a turn sweeps it over the floor.
+// turning while its partner swept floor and line is stuck, whatever its
+// noise: the turn swept it over the floor too.
 TEST(SensorWatch, BlackAllAlongATurnIsStuck) {
+  auto ticks = [](Watch& w, Tick t, bool left, Fault* f) {
+    t.turning = true;
+    for (int k = 0; k < 1000; ++k) {
+      Tick s = t;
+      for (int i = 0; i < 5; ++i) (left ? s.right : s.left)[i] = static_cast<uint16_t>(((k / 5) % 2 ? 800 : 150) + i % 3);
+      if ((*f = w.tick(s)) != Fault::None) return k + 1;
+    }
+    return -1;
+  };
   for (const bool left : {true, false}) {
     Watch w;
-    Tick t = live(left ? 900 : 150, left ? 150 : 900);
-    t.turning = true;
     Fault f = Fault::None;
-    EXPECT_EQ(w.ticks_until_fault(t, &f), 48);
+    EXPECT_EQ(ticks(w, live(900, 900), left, &f), 48);
     EXPECT_EQ(f, left ? Fault::LeftStuck : Fault::RightStuck);
   }
   // Its threshold, from the calibration: 475 is black at the default levels...
   Watch at;
-  Tick t = live(477, 150);  // 475..479: a live sensor (not flat)
-  t.turning = true;
   Fault f = Fault::None;
-  EXPECT_EQ(at.ticks_until_fault(t, &f), 48);
+  EXPECT_EQ(ticks(at, live(477, 150), true, &f), 48);  // 475..479: a live sensor (not flat)
   // ...and white when the calibration puts the threshold above it.
   Watch higher;
   higher.cal.left = lm::SensorCal{300, 700};
-  EXPECT_EQ(higher.ticks_until_fault(t, &f, 1000), -1);
+  EXPECT_EQ(ticks(higher, live(477, 150), true, &f), -1);
+}
+
+// Black all along a turn with a quiet partner: the robot holds the line under
+// one sensor through a curve its turn matches (the twin's nominal robot at
+// PWM 150 on the paper track, before this rule: `# fault: right IR stuck` on 2
+// of 40 robots). No fault, however long.
+TEST(SensorWatch, BlackThroughACurveWithAQuietPartnerIsNoFault) {
+  for (const bool left : {true, false}) {
+    Watch w;
+    Tick t = live(left ? 810 : 137, left ? 137 : 810);
+    t.turning = true;
+    Fault f = Fault::None;
+    EXPECT_EQ(w.ticks_until_fault(t, &f, 1000), -1) << left;
+  }
 }
 
 TEST(SensorWatch, NotStuckWhenNotTurningOrWhenMoving) {
@@ -281,6 +306,47 @@ TEST(SensorWatch, AnAnsweredPingResetsTheSonarCount) {
   EXPECT_EQ(w.ticks_until_fault(faulted, &f), 10);
 }
 
+// SEARCH entered 5 times within 5 s (20 quarter seconds of whole ticks: 240
+// ticks of 20 ms, 500 of 10 ms), counted leakily: each entry adds a window,
+// each tick takes one away, over 4 windows is a fault. A stalled wheel pivots
+// the robot off the line each time SEARCH finds it (every 0.8 s on the twin);
+// the tuned robot at PWM 255 on curves15 loses it 3 times in 3 s at most.
+TEST(SensorWatch, LineLostFiveTimesWithinFiveSeconds) {
+  struct Case { uint16_t tick_ms; int first, every; int ticks; };  // SEARCH entries at first + k * every
+  const Case cases[] = {
+      {20, 1, 1, 5},      // five at once: 5 x 240 - 4 > 960
+      {20, 1, 48, 193},   // every 0.96 s: 240 + 4 x 192 = 1008, at the fifth
+      {20, 1, 60, 301},   // every 1.2 s: 240 + 4 x 180 = 960 is not over: the sixth
+      {20, 1, 40, 161},   // the stalled wheel's 0.8 s
+      {20, 1, 240, -1},   // one per window for ever: never
+      {20, 1, 200, 3801}, // every 4 s: +40 a loss, over 960 at the 20th
+      {10, 1, 100, 401},  // 500 + 4 x 400 = 2100 > 2000
+  };
+  for (const auto& c : cases) {
+    Watch w(c.tick_ms);
+    Tick t = live();
+    int at = -1;
+    for (int k = 1; k <= 6000 && at < 0; ++k) {
+      t.lost = k >= c.first && (k - c.first) % c.every == 0;
+      if (w.tick(t) != Fault::None) at = k;
+    }
+    EXPECT_EQ(at, c.ticks) << c.tick_ms << " ms, every " << c.every;
+  }
+  // The tuned robot on curves15 at PWM 255, seed 7 (lmsim run): SEARCH at 14.67, 16.95, 17.61 and 21.51 s.
+  Watch w;
+  Tick t = live();
+  for (int k = 0; k <= 1000; ++k) {
+    t.lost = k == 0 || k == 114 || k == 147 || k == 342;
+    ASSERT_EQ(w.tick(t), Fault::None) << k;
+  }
+  Tick lost = live();
+  lost.lost = true;
+  for (int k = 0; k < 4; ++k) ASSERT_EQ(w.tick(lost), Fault::None) << k;
+  EXPECT_EQ(w.tick(lost), Fault::Losses);
+  w.w.reset();
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(w.tick(lost), Fault::None) << k;
+}
+
 // Order when several are wrong at once: the left sensor, the right, steering, sonar.
 TEST(SensorWatch, FaultPriority) {
   Tick t = live();
@@ -324,7 +390,7 @@ TEST(SensorWatch, NoSamplesNoSensorFault) {
   lm::SensorWatch w;
   w.configure(20);
   w.reset();
-  for (int k = 0; k < 100; ++k) ASSERT_EQ(w.tick(nullptr, nullptr, 0, lm::default_calibration(), 0, true, false, 0, 0), Fault::None) << k;
+  for (int k = 0; k < 100; ++k) ASSERT_EQ(w.tick(nullptr, nullptr, 0, lm::default_calibration(), 0, lm::SensorWatch::kFollowing, 0, 0), Fault::None) << k;
 }
 
 }  // namespace

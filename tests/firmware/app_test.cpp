@@ -124,6 +124,22 @@ TEST_F(AppTest, ASensorAtTheRailStopsTheRobotWithAFaultNote) {
   EXPECT_EQ(fake.motors, lm::kCoast);
 }
 
+// The line found by SEARCH and lost again at once, over and over (a stalled
+// wheel pivots the robot off it): the fifth loss within 5 s stops the robot
+// with a fault note, not SEARCH after SEARCH for ever.
+TEST_F(AppTest, TheLineLostFiveTimesInFiveSecondsStopsTheRobot) {
+  boot();
+  cmd("go");
+  std::string out = ticks(40);  // never on the line: SEARCH
+  for (int loss = 0; loss < 8 && app.pilot().running(); ++loss) {
+    out += ticks(1, 900, 150);  // found (left sensor past its middle)...
+    out += ticks(30);           // ...and gone outward: lost, SEARCH again
+  }
+  EXPECT_FALSE(app.pilot().running());
+  EXPECT_NE(out.find("# fault: line lost 5 times in 5 s, stopped\r\n"), std::string::npos) << out.substr(0, 400);
+  EXPECT_EQ(fake.motors, lm::kCoast);
+}
+
 // A sonar that reads the same near distance while AVOID turns away from it
 // is stuck (a box does not follow the robot round): stopped with a fault.
 TEST_F(AppTest, ANearReadingThatTurnsWithTheRobotIsAStuckSonar) {

@@ -309,7 +309,10 @@ void sensor_watch(VectorSink sink, Rng& rng) {
       const Calibration cal{SensorCal{white, static_cast<uint16_t>(white + rng.range(100, 600))},
                             SensorCal{white, static_cast<uint16_t>(white + 300)}};
       const Fault f = w.tick(l, r, static_cast<uint8_t>(rng.range(0, 5)), cal, static_cast<int16_t>(rng.range(-300, 300)),
-                             rng.range(0, 3) != 0, rng.range(0, 1) != 0, pings, faulted);
+                             static_cast<uint8_t>((rng.range(0, 3) != 0 ? SensorWatch::kFollowing : 0) |
+                                                  (rng.range(0, 1) != 0 ? SensorWatch::kTurning : 0) |
+                                                  (rng.range(0, 60) == 0 ? SensorWatch::kLost : 0)),
+                             pings, faulted);
       h.add(static_cast<int32_t>(f));
       if (f != Fault::None) w.reset();
     }

@@ -22,7 +22,8 @@
 //   keeps the robot turning toward a line it lost without swinging past it
 //   each time it comes back.
 //   At start (reset) the robot is assumed placed on the line (between); a line
-//   not touched by either sensor for kBetweenMs counts as lost, and one that no
+//   not touched by either sensor, nor grey at the edge of one (kNearPermille),
+//   for kBetweenMs (at PWM 255; longer when slower) counts as lost, and one that no
 //   sensor has touched since the start for kStartMs (a robot put down away
 //   from the line does not drive on blind).
 //
@@ -47,13 +48,21 @@ class LineEstimator {
  public:
   static constexpr uint16_t kSeenPermille = 250;  // a sensor this black sees the line
   static constexpr uint16_t kOverPermille = 750;  // a sensor this black was over the line
-  static constexpr uint16_t kBetweenMs = 2000;  // the line unseen between the sensors this long: lost
+  static constexpr uint16_t kNearPermille = 100;  // a sensor this grey has the line's edge near it
+  // The line unseen between the sensors (both white, neither grey) this long
+  // at base PWM kBetweenPwm, longer by (kBetweenPwm / base)^2 at a lower one,
+  // at most kBetweenMaxMs: lost. Twin runs of the tuned robot: a straight
+  // between two touches lasts up to 0.66 s at PWM 255; at PWM 100-150 one
+  // with a good trim lasts 1.5 s and more. 1.73 s at 150, 0.98 s at 200.
+  static constexpr uint16_t kBetweenMs = 600;
+  static constexpr uint16_t kBetweenMaxMs = 2000;
+  static constexpr uint8_t kBetweenPwm = 255;
   static constexpr uint16_t kStartMs = 300;     // ...or this long after the start before any sensor saw it
   static constexpr uint16_t kFallPermille = 100;     // a drop this big from the peak: past the middle
   static constexpr int16_t kLostPermille = 1000;     // error when the line is lost outside a sensor
 
   // Keeps a reference to cal, which must outlive the estimator.
-  void configure(LineMode mode, const Calibration& cal, uint16_t tick_ms);
+  void configure(LineMode mode, const Calibration& cal, uint16_t tick_ms, uint8_t base_pwm = kBetweenPwm);
   void reset();   // at start: the robot was placed on the line (between the sensors)
   void forget();  // the line is lost: nothing is assumed until a sensor sees it
   LineReading update(uint16_t left_adc, uint16_t right_adc);
@@ -74,7 +83,7 @@ class LineEstimator {
   int8_t last_side_ = 0;       // +1 left, -1 right, 0 centre
   uint16_t peak_ = 0;          // highest blackness in this contact
   uint8_t between_ = 0;        // both-white samples in a row while tracked
-  uint8_t between_limit_ = 0;  // kBetweenMs in ticks
+  uint8_t between_limit_ = 0;  // kBetweenMs at base_pwm, in ticks
   uint8_t start_limit_ = 0;    // kStartMs in ticks
   bool confirmed_ = false;     // a sensor has seen the line since the start
 };

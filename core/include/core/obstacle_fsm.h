@@ -20,8 +20,8 @@
 // 12  AVOID    entering it once more than avoid_tries (when > 0)  AVOID    motors off, gave up (obstacle)
 // 13  AVOID    TURN done and still near (watch on)                AVOID    motors off, gave up (sonar): a box
 //              straight ahead is not ahead after turning away from it; a sonar stuck on a near reading is (Fault::SonarNear)
-// Tries count AVOID entries; a clear ping while following (FOLLOW, DETECT)
-// starts the count again. (Pilot: entering AVOID or SEARCH makes the line
+// Tries count AVOID entries; a clear ping after kClearMs in FOLLOW starts
+// the count again (a robot back on the line before the box meets it sooner). (Pilot: entering AVOID or SEARCH makes the line
 // estimator forget the line, so only a sensor that sees it counts.)
 //
 // Outputs per state: FOLLOW and DETECT drive with the line controller
@@ -76,6 +76,7 @@ uint16_t ms_to_ticks(uint16_t ms, uint16_t tick_ms);
 
 class ObstacleFsm {
  public:
+  static constexpr uint16_t kClearMs = 3000;  // FOLLOW this long, then a clear ping: tries start again
   // Keeps references: cfg and robot must outlive the FSM (the firmware owns one of each).
   void configure(const Config& cfg, const Robot& robot);
   void start(State s);  // enter any state (entry action included); tries start again
@@ -105,7 +106,7 @@ class ObstacleFsm {
   uint16_t ticks_ = 0;        // ticks since the state was entered
   uint16_t limit_ = 0;        // RECOVER / SEARCH: its duration in ticks, set on entry
   uint8_t lost_ = 0;
-  uint8_t tries_ = 0;         // AVOID entries since the last clear ping while following
+  uint8_t tries_ = 0;         // AVOID entries since a clear ping kClearMs into FOLLOW
   int8_t last_side_ = 0;      // +1 line last seen left, -1 right
   int8_t side_ = 0;           // this tick's error: +1 line left, -1 right, 0 between (or none)
   bool spin_left_ = false;    // chosen on SEARCH / RECOVER entry, and for ALIGN

@@ -20,6 +20,10 @@
 namespace lmsim::experiment {
 namespace {
 
+void append(Plan& to, const Plan& from) { to.groups.insert(to.groups.end(), from.groups.begin(), from.groups.end()); }
+
+}  // namespace
+
 Protocol protocol_for(const SessionOptions& o) {
   Protocol p = o.quick ? Protocol::quick_protocol() : Protocol::full();
   if (o.trials > 0) {
@@ -29,10 +33,6 @@ Protocol protocol_for(const SessionOptions& o) {
   }
   return p;
 }
-
-void append(Plan& to, const Plan& from) { to.groups.insert(to.groups.end(), from.groups.begin(), from.groups.end()); }
-
-}  // namespace
 
 std::string file_fingerprint(const std::string& path) {
   std::ifstream f(path, std::ios::binary);

@@ -1,15 +1,46 @@
 #include "sim/faults/matrix.h"
 
+#include <errno.h>
+#include <sys/stat.h>
+
 #include <chrono>
 
 #include "sim/elf_symbols.h"
 #include "sim/error.h"
 #include "sim/experiment/process_pool.h"
 #include "sim/faults/judge.h"
+#include "sim/twin/report.h"
 
 namespace lmsim::faults {
 
-CellResult run_cell(const twin::TwinOptions& base, const Cell& cell, uint32_t hang_byte_address) {
+std::string cell_id(const Cell& c) {
+  return std::string(unit_name(c.unit)) + "-" + mode_name(c.mode) + "-" + during_name(c.during);
+}
+
+Cell parse_cell(const std::string& text) {
+  const size_t a = text.find(':'), b = a == std::string::npos ? a : text.find(':', a + 1);
+  if (b == std::string::npos)
+    throw SimError("--cell " + text + ": expected UNIT:MODE:DURING, for example motor_left:stalled:FOLLOW");
+  const std::string unit = text.substr(0, a), mode = text.substr(a + 1, b - a - 1), during = text.substr(b + 1);
+  bool unit_seen = false, mode_seen = false;
+  std::string modes;
+  for (const Cell& c : matrix(false)) {
+    if (unit != unit_name(c.unit)) continue;
+    unit_seen = true;
+    if (c.during == During::Follow) modes += std::string(modes.empty() ? "" : ", ") + mode_name(c.mode);
+    if (mode != mode_name(c.mode)) continue;
+    mode_seen = true;
+    if (during == during_name(c.during)) return c;
+  }
+  if (!unit_seen)
+    throw SimError("--cell " + text + ": no unit '" + unit +
+                   "' (expected ir_left, ir_right, sonar, motor_left, motor_right, battery, mcu or serial)");
+  if (!mode_seen) throw SimError("--cell " + text + ": " + unit + " has no mode '" + mode + "' (it has " + modes + ")");
+  throw SimError("--cell " + text + ": no phase '" + during + "' (expected FOLLOW or AVOID)");
+}
+
+CellResult run_cell(const twin::TwinOptions& base, const Cell& cell, uint32_t hang_byte_address,
+                    const std::string& runs_dir) {
   twin::TwinOptions o = base;
   Injector injector(cell, o.seed, hang_byte_address);
   Observer observer;
@@ -25,6 +56,7 @@ CellResult run_cell(const twin::TwinOptions& base, const Cell& cell, uint32_t ha
     observer.end(b);
   };
   const twin::TwinResult run = twin::run_twin(o);
+  if (!runs_dir.empty()) twin::write_twin_outputs(runs_dir + "/" + cell_id(cell), run, o.track);
   return judge(cell, run, injector, observer.seen(), base.eeprom);
 }
 
@@ -32,7 +64,9 @@ MatrixResult run_matrix(const MatrixOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   const std::optional<uint32_t> hang = elf_symbol(opt.elf, "__stop_program");
   if (!hang) throw SimError(opt.elf + ": no __stop_program symbol (avr-libc's exit loop), which the mcu hang cells jump to");
-  const std::vector<Cell> cells = matrix(opt.quick);
+  const std::vector<Cell> cells = opt.only.empty() ? matrix(opt.quick) : opt.only;
+  if (!opt.runs_dir.empty() && mkdir(opt.runs_dir.c_str(), 0755) != 0 && errno != EEXIST)
+    throw SimError(opt.runs_dir + ": cannot create the folder for the cells' runs");
   std::vector<twin::TwinOptions> bases;
   for (const std::string& config : opt.configs) {
     twin::TwinOptions o;
@@ -53,7 +87,9 @@ MatrixResult run_matrix(const MatrixOptions& opt) {
           const twin::TwinResult r = twin::run_twin(bases[i - cells.size() * bases.size()]);
           return r.end_reason + (r.collisions ? ", touched the box" : "");
         }
-        return cell_json(run_cell(bases[i / cells.size()], cells[i % cells.size()], *hang)).dump();
+        const std::string dir = opt.runs_dir.empty() ? "" : opt.runs_dir + "/" + opt.configs[i / cells.size()];
+        if (!dir.empty()) mkdir(dir.c_str(), 0755);
+        return cell_json(run_cell(bases[i / cells.size()], cells[i % cells.size()], *hang, dir)).dump();
       },
       pool);
   MatrixResult m;

@@ -74,8 +74,14 @@ void write_markdown(std::ostream& out, const MatrixResult& m, const std::string&
       << "expected; they are reported, not hidden. On the paper track it loses the line in its first second and\n"
       << "spins in SEARCH for ever (its fault-free run below), so no cell's moment comes.\n\n"
       << "The firmware has no wheel encoders and no motor current sense: a stalled, weak or slipping motor shows\n"
-      << "only through the line sensors (steering held at its limit for 2 s is a fault), so the motor cells are\n"
-      << "the ones to read first. `lmsim faults --quick` (the test suite) leaves them out.\n\n";
+      << "only through the line sensors and the sonar: steering held at its limit for 2 s, the line lost 5 times\n"
+      << "in 5 s (a stalled wheel pivots the robot off it as soon as SEARCH finds it), the box still ahead after\n"
+      << "`tries` manoeuvres (a weak wheel's manoeuvre falls short and finds the line before the box). A weak\n"
+      << "wheel that curls the robot off the line while both sensors read white looks, to two sensors, like a\n"
+      << "robot running straight with the line between them: it is found lost only after the between time\n"
+      << "(docs/state_machine.md), by which time it can be 30 cm off. So the motor cells are the ones to read\n"
+      << "first. `lmsim faults --quick` (the test suite) leaves them out. `--cell UNIT:MODE:DURING` runs one\n"
+      << "cell, `--runs DIR` keeps each cell's run (telemetry.log, path.csv, path.png).\n\n";
   for (const ConfigCells& c : m.configs)
     out << "- `" << c.config << "`: " << counts_text(count(c.cells)) << "; with no fault the run ends: " << c.baseline
         << "\n";

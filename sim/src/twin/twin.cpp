@@ -31,6 +31,15 @@ constexpr double kMetCm = 30;         // "met": the obstacle came this close to 
 constexpr double kDetectCm = 40;      // a DETECT/AVOID counts for an obstacle within this
 constexpr double kStuckS = 30;        // no progress for this long ends the run
 constexpr double kCompleteMarginCm = 2;
+constexpr int kWhyMs = 100;  // after the run stopped: time for the firmware's `# fault:`/`# lost:` line
+
+// The firmware's last `# fault: ...` or `# lost: ...` line since line `from`, without the "# ".
+std::string stop_message(const UartLink& uart, size_t from) {
+  std::string why = "it did not say why";
+  for (const char* prefix : {"# fault: ", "# lost: "})
+    for (const std::string& l : uart.find(prefix, from)) why = l.substr(2);
+  return why;
+}
 
 double nominal_speed_m_s(int pwm) { return std::max(0.05, 0.003 * (pwm - 16.7)); }
 
@@ -76,6 +85,7 @@ class Run {
 
   double calibrate_fraction_ = -1;  // >= 0: both sensors see this much black (calibration)
   lm::RunState state_ = lm::RunState::Idle;
+  size_t go_line_ = 0;  // serial lines before `go`
   bool started_ = false;
   bool ran_ = false;                // the firmware has left IDLE since `go`
   double go_t_s_ = 0;
@@ -434,6 +444,7 @@ TwinResult Run::go() {
   start_live();
   const int pwm = board_->get_int("base_pwm");
   board_->start_streaming();
+  go_line_ = board_->uart.lines().size();
   board_->uart.send("go");
   started_ = true;
   go_t_s_ = board_->mcu.time_s();
@@ -464,7 +475,9 @@ TwinResult Run::go() {
       break;
     }
     if (ran_ && state_ == lm::RunState::Idle && !opt_.hooks.step) {
-      res_.end_reason = "gave up (the firmware stopped: line not found)";
+      // The firmware says why right after the row that shows IDLE.
+      board_->run_ms(kWhyMs);
+      res_.end_reason = "gave up (the firmware stopped: " + stop_message(board_->uart, go_line_) + ")";
       break;
     }
     if (t - last_progress_t_s_ > kStuckS) {

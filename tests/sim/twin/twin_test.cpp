@@ -73,8 +73,6 @@ TEST(Twin, ObstacleIsDetectedAvoidedAndTheLineReacquired) {
   EXPECT_TRUE(r.completed) << r.end_reason;
 }
 
-// Out of reach: started 30 cm beside the line the firmware cannot see it. It
-// must end in SEARCH and then stop cleanly (tuned: 20 s search timeout).
 // The README's procedure starts with the wheel track measured with a ruler:
 // `set track_mm` gets this robot's own (17.3 cm -> 173), before `cal auto`.
 TEST(Twin, ProcedureSetsTheRobotsOwnWheelTrack) {
@@ -86,13 +84,17 @@ TEST(Twin, ProcedureSetsTheRobotsOwnWheelTrack) {
   EXPECT_EQ(c.procedure_replies[1].rfind("OK cal auto", 0), 0u) << c.procedure_replies[1];
 }
 
+// Out of reach: started 30 cm beside the line the firmware cannot see it. It
+// must end in SEARCH and then stop cleanly (tuned: 20 s search timeout).
 TEST(Twin, StartedFarFromTheLineSearchesThenStopsCleanly) {
   lmsim::twin::TwinOptions o = options("straight");
   o.start_lateral_cm = 30;
   const lmsim::twin::TwinResult r = lmsim::twin::run_twin(o);
   EXPECT_FALSE(r.completed);
   EXPECT_TRUE(visited(r, lm::RunState::Search));
-  EXPECT_NE(r.end_reason.find("gave up"), std::string::npos) << r.end_reason;
+  // The end reason is the firmware's own word for why it stopped (read after
+  // the row that showed IDLE), not a guess: here its search timed out.
+  EXPECT_EQ(r.end_reason, "gave up (the firmware stopped: lost: line not found within search_ms, stopped)");
   EXPECT_EQ(r.resets, 0);
   EXPECT_GE(r.state_time_s.at(lm::RunState::Search), 19.0);
 }

@@ -40,6 +40,9 @@ struct SessionOptions {
 
 ExperimentResults run_session(const SessionOptions& o);
 Part run_session_part(const SessionOptions& o);
+
+// The protocol these options ask for: the full or quick one, every group's n set by o.trials when given.
+Protocol protocol_for(const SessionOptions& o);
 // The parts (checked with check_parts) as one session; `merging` gives the
 // jobs, the progress and the ELF for the tuning check (it must be the parts').
 ExperimentResults merge_session(const std::vector<Part>& parts, const SessionOptions& merging);

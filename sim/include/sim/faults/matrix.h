@@ -25,6 +25,8 @@ struct MatrixOptions {
   std::string track = "paper";
   std::vector<std::string> configs = {"tuned", "paper"};
   bool quick = false;
+  std::vector<Cell> only;  // run these cells only (parse_cell); empty: the matrix
+  std::string runs_dir;    // write each cell's run (telemetry.log, path.csv, path.png) under DIR/<cell>/
   int jobs = 1;
   uint32_t seed = 1;
   std::function<void(size_t done, size_t total)> on_done;
@@ -41,8 +43,13 @@ struct MatrixResult {
   double wall_s = 0;
 };
 
-// One cell on a calibrated robot (base.eeprom set).
-CellResult run_cell(const twin::TwinOptions& base, const Cell& cell, uint32_t hang_byte_address);
+// One cell on a calibrated robot (base.eeprom set); runs_dir: write its run there.
+CellResult run_cell(const twin::TwinOptions& base, const Cell& cell, uint32_t hang_byte_address,
+                    const std::string& runs_dir = "");
+
+// "motor_left:stalled:FOLLOW" -> the cell; throws SimError naming the part that is not a cell's.
+Cell parse_cell(const std::string& text);
+std::string cell_id(const Cell& c);  // "motor_left-stalled-FOLLOW", a folder name
 
 // Throws SimError when the firmware lacks the exit loop a hang needs, or a robot cannot be calibrated.
 MatrixResult run_matrix(const MatrixOptions& opt);
