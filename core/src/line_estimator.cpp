@@ -110,7 +110,10 @@ LineReading LineEstimator::update_weighted(uint16_t left_adc, uint16_t right_adc
   const bool past_middle = peak_ >= kOverPermille;
   const bool went_out = last_side_ != 0 && (from_outside_ ? !past_middle : past_middle);
   if (tracked_ && !went_out && between_ < (confirmed_ ? between_limit_ : start_limit_)) {
-    r.error_permille = 0;
+    // Back from outside and gone inward: most likely between, but a line the
+    // robot cannot turn fast enough for (a hairpin at speed) leaves outward
+    // the same way. Keep a little of the turn toward it.
+    r.error_permille = from_outside_ ? static_cast<int16_t>(last_side_ * kBackPermille) : 0;
     r.seen = true;
     // A sensor grey with the line's edge: it is still there, between them.
     if (confirmed_ && (black_l >= kNearPermille || black_r >= kNearPermille)) between_ = 0;
