@@ -6,7 +6,9 @@ add_library(lm_avr_mcu INTERFACE)
 # and shared prologues/epilogues (-mcall-prologues) are the big ones; then
 # -finline-limit=3 (LTO pasted mid-sized functions into main: -318 B),
 # -mstrict-X (-226 B), -fno-move-loop-invariants and -fno-tree-loop-ivcanon
-# (-42 B each), measured one at a time on the issue-13 firmware.
+# (-42 B each), measured one at a time on the issue-13 firmware; then
+# -fno-tree-dominator-opts -fno-tree-vrp -fno-shrink-wrap (-632 B together, the
+# best of 42 switches tried one at a time; `lmsim bench`: work per tick unchanged).
 set(LM_AVR_SIZE_FLAGS -Os -flto -mcall-prologues -fno-inline-small-functions -mrelax
                       -finline-limit=3 -mstrict-X -fno-move-loop-invariants -fno-tree-loop-ivcanon
                       -fno-tree-switch-conversion -fno-tree-dominator-opts -fno-tree-vrp -fno-shrink-wrap)  # switch tables would live in SRAM
