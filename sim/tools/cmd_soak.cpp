@@ -29,7 +29,12 @@ Command add_soak(CLI::App& app) {
   auto a = std::make_shared<SoakArgs>();
   CLI::App* sub = app.add_subcommand("soak", "a long run: laps of a closed track for an hour; checks that nothing drifts, "
                                              "leaks or is missed (exit 1 if something is)");
-  sub->add_option("--minutes", a->o.minutes, "simulated minutes")->check(CLI::Range(1.0, 600.0))->capture_default_str();
+  CLI::Option* minutes =
+      sub->add_option("--minutes", a->o.minutes, "simulated minutes")->check(CLI::Range(1.0, 600.0))->capture_default_str();
+  sub->add_option_function<double>(
+         "--hours", [a](double h) { a->o.minutes = h * 60.0; }, "simulated hours (instead of --minutes)")
+      ->check(CLI::Range(1.0 / 60.0, 10.0))
+      ->excludes(minutes);
   sub->add_option("--track", a->o.twin.track, "a closed track: built-in oval or a JSON file that ends where it starts")
       ->capture_default_str();
   sub->add_option("--pwm", a->o.twin.base_pwm, "base PWM, 0..255")->check(CLI::Range(0, 255));
