@@ -49,8 +49,10 @@ class LineEstimator {
   static constexpr uint16_t kSeenPermille = 250;  // a sensor this black sees the line
   static constexpr uint16_t kOverPermille = 750;  // a sensor this black was over the line
   static constexpr uint16_t kNearPermille = 100;  // a sensor this grey has the line's edge near it
-  static constexpr int16_t kBackPermille = 300;   // between after a line came back from outside: e toward it
-  // (joint robots, PWM 150, 100 trials: 0 -> 73, 150 -> 72, 250 -> 84, 300 -> 86, 400 -> 83, 500 -> 85 completed)
+  static constexpr int16_t kBackPermille = 150;   // between after a line came back from outside: e toward it
+  // (joint robots, PWM 150, 100 trials: 0 -> 73, 150 -> 72, 250 -> 84, 300 -> 86, 400 -> 83, 500 -> 85
+  // completed; but above 150 the PID tracks worse than on-off in Table IV: 0.47 vs 0.53 cm at 150,
+  // 0.67 vs 0.53 at 300; docs/configurations.md)
   // The line unseen between the sensors (both white, neither grey) this long
   // at base PWM kBetweenPwm, longer by (kBetweenPwm / base)^2 at a lower one,
   // at most kBetweenMaxMs: lost. Twin runs of the tuned robot: a straight
