@@ -58,7 +58,7 @@ Fault SensorWatch::tick(const uint16_t* left, const uint16_t* right, uint8_t n, 
   const bool turning = (flags & kTurning) != 0;
   if (turning) ++window_;
   // A leaky count: each loss adds a window's ticks, each tick takes one away;
-  // above two windows' worth, kLosses came within one window.
+  // above kLosses - 1 windows' worth, kLosses came within one window.
   const uint16_t window = static_cast<uint16_t>(quarter_ * (kLossWindowMs / 250));
   if (loss_left_ != 0) --loss_left_;
   if (flags & kLost) loss_left_ = static_cast<uint16_t>(loss_left_ + window);
