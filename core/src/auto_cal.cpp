@@ -11,7 +11,7 @@ void AutoCal::start(const Config& cfg, Robot* robot, Calibrator* samples, Calibr
   cal_ = samples;
   levels_ = levels;
   cal_->reset();
-  s_[0] = s_[1] = Sensor{0xFFFF, 0, 0, 0, 0, 0, 0};
+  s_[0] = s_[1] = Sensor{0xFFFF, 0, 0, 0, 0, 0, 0, 0};
   begin_turn(Step::Fast);
 }
 
@@ -22,10 +22,10 @@ void AutoCal::begin_turn(Step s) {
   for (Sensor& x : s_) x.edges = 0;
 }
 
-bool AutoCal::track(Sensor& s, uint16_t v, const uint16_t* raw, uint8_t n, uint8_t index) {
+uint8_t AutoCal::track(Sensor& s, uint16_t v, const uint16_t* raw, uint8_t n, uint8_t index) {
   if (v < s.lo) s.lo = v;
   if (v > s.hi) s.hi = v;
-  if (s.hi < s.lo + limits().min_contrast_lsb) return false;  // floor and line not both seen yet
+  if (s.hi < s.lo + limits().min_contrast_lsb) return kNoCrossing;  // floor and line not both seen yet
   const uint16_t span = static_cast<uint16_t>(s.hi - s.lo);
   const uint16_t mid = static_cast<uint16_t>(s.lo + span / 2), band = static_cast<uint16_t>(span / 8);
   // Sampled once the span is known (a whole crossing seen): the first one's
@@ -47,13 +47,17 @@ bool AutoCal::track(Sensor& s, uint16_t v, const uint16_t* raw, uint8_t n, uint8
     s.armed = 1;
   } else if (!s.above && v > mid + band) {
     s.above = 1;
-    if (!s.armed) return false;  // the crossing that showed the line: its rise is not timed
+    if (!s.armed) return kUntimed;  // the crossing that showed the line: its rise is not timed
+    // The slow turn's first half fast turn: the motors are still coming round
+    // from the fast turn the other way, and with their lag (up to 0.15 s) an
+    // interval from a crossing then was up to 15 % long.
+    if (step_ == Step::Slow && ticks_ < ms_to_ticks(robot_->spin_fast_ms / 2, cfg_->tick_ms)) return kUntimed;
     if (s.edges == 0) s.first = ticks_;
     else if (s.edges == 1) s.second = ticks_;
     if (s.edges < 2) ++s.edges;
-    return true;
+    return kTimed;
   }
-  return false;
+  return kNoCrossing;
 }
 
 bool AutoCal::measured() const {
@@ -71,9 +75,12 @@ uint16_t AutoCal::half_turns_ms() const {
   return static_cast<uint16_t>(ticks * cfg_->tick_ms);  // (a + b) / 2 * 2
 }
 
-void AutoCal::steered(const MotorCommand& c) {
+void AutoCal::steered(const MotorCommand& c, int16_t error_permille) {
   if (step_ != Step::Straight) return;
-  const bool right = c.left_pwm > c.right_pwm, was_right = steer_right_;
+  // The line's side, not the sign of the steering: between the sensors the
+  // steering is the integral's, whose sign may flip at any heading.
+  const bool was_right = steer_right_;
+  const bool right = error_permille < 0 ? true : (error_permille > 0 ? false : was_right);
   steer_right_ = right;
   if (ticks_ < ms_to_ticks(kSettleMs, cfg_->tick_ms)) return;
   if (right && !was_right) {  // a switch: a cycle ends and the next begins here
@@ -117,8 +124,17 @@ AutoCal::Drive AutoCal::tick(uint16_t left, uint16_t right, const uint16_t* raw_
     d.pwm = cfg_->avoid_pwm;
     return d;
   }
-  const bool crossed = track(s_[0], left, raw_l, n, 0) | track(s_[1], right, raw_r, n, 1);
   const bool slow = step_ == Step::Slow;
+  const uint8_t crossed_l = track(s_[0], left, raw_l, n, 0), crossed_r = track(s_[1], right, raw_r, n, 1);
+  const bool crossed = crossed_l == kTimed || crossed_r == kTimed;
+  // The phase counts from the turn's start heading, aligned with the line (the
+  // robot was put down so, or the fast turn ended so). But when the fast
+  // turn's momentum carries the robot past that (the motors' lag), the slow
+  // turn first brings it back: the sensor that ended the fast turn crosses
+  // the line again within half a fast turn, and the phase counts from there.
+  if (slow && ((crossed_l && s_[0].ended) || (crossed_r && s_[1].ended)) &&
+      ticks_ < ms_to_ticks(robot_->spin_fast_ms / 2, cfg_->tick_ms))
+    ticks_ = 0;
   if (turn_ticks_ == 0 && measured()) {
     const uint16_t ms = half_turns_ms();
     turn_ticks_ = static_cast<uint16_t>(ms / cfg_->tick_ms);
@@ -130,6 +146,8 @@ AutoCal::Drive AutoCal::tick(uint16_t left, uint16_t right, const uint16_t* raw_
   const uint16_t phase = turn_ticks_ ? static_cast<uint16_t>(ticks_ % turn_ticks_) : 0;
   if (crossed && turn_ticks_ && (phase < turn_ticks_ / 4 || phase > turn_ticks_ - turn_ticks_ / 4)) {
     if (!slow) {
+      s_[0].ended = crossed_l == kTimed;
+      s_[1].ended = crossed_l != kTimed;
       begin_turn(Step::Slow);  // the slow turn ends the spinning: it overshoots least
     } else {
       check_ = cal_->verify(limits(), levels_);

@@ -109,10 +109,13 @@ LineReading LineEstimator::update_weighted(uint16_t left_adc, uint16_t right_adc
   in_contact_ = false;
   const bool past_middle = peak_ >= kOverPermille;
   const bool went_out = last_side_ != 0 && (from_outside_ ? !past_middle : past_middle);
-  if (tracked_ && !went_out && between_ < (confirmed_ ? between_limit_ : start_limit_)) {
-    // Back from outside and gone inward: most likely between, but a line the
-    // robot cannot turn fast enough for (a hairpin at speed) leaves outward
-    // the same way. Keep a little of the turn toward it.
+  // Back from outside and gone inward: most likely between, but a line the
+  // robot cannot turn fast enough for (a hairpin at speed) leaves outward
+  // the same way. Keep a little of the turn toward it, and if no sensor sees
+  // it within kBackMs it was outside: lost, turn harder (start_limit_: the
+  // same 300 ms).
+  const uint8_t limit = confirmed_ && !from_outside_ ? between_limit_ : start_limit_;
+  if (tracked_ && !went_out && between_ < limit) {
     r.error_permille = from_outside_ ? static_cast<int16_t>(last_side_ * kBackPermille) : 0;
     r.seen = true;
     // A sensor grey with the line's edge: it is still there, between them.

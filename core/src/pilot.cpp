@@ -85,7 +85,7 @@ void Pilot::run_auto_cal(const PilotInputs& in, PilotOutputs& out) {
       estimator_.reset();
     }
     follow(out, d.pwm, first, false);
-    a.steered(out.command);
+    a.steered(out.command, out.line.error_permille);
   } else {
     out.command = d.command;
   }

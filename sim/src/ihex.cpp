@@ -75,6 +75,7 @@ HexImage parse_ihex(const std::string& text, const std::string& name, uint32_t l
             s << std::hex << addr;
             return s.str();
           }() + " runs past the end of flash (" + std::to_string(limit) + " bytes)");
+        if (count == 0) break;  // an empty data record holds nothing: no empty chunk
         if (!img.chunks.empty() && img.chunks.back().address + img.chunks.back().bytes.size() == addr) {
           img.chunks.back().bytes.insert(img.chunks.back().bytes.end(), data, data + count);
         } else {
@@ -82,7 +83,10 @@ HexImage parse_ihex(const std::string& text, const std::string& name, uint32_t l
         }
         break;
       }
-      case 0x01: ended = true; break;
+      case 0x01:
+        if (count != 0) throw file_error(name, line_no, 2, "end-of-file record with data (its byte count must be 00)");
+        ended = true;
+        break;
       case 0x02:
         if (count != 2) throw file_error(name, line_no, 2, "extended segment address needs 2 bytes");
         base = static_cast<uint32_t>((data[0] << 8 | data[1]) << 4);

@@ -42,9 +42,15 @@ struct CalRun {
     const int16_t base = cfg.avoid_pwm;
     return straight(lm::MotorCommand{static_cast<int16_t>(base + u), static_cast<int16_t>(base - u), false}, seen);
   }
-  lm::AutoCal::Drive straight(const lm::MotorCommand& wheels, bool seen = true) {
+  // The line's side follows the steering (right when the left wheel is faster)
+  // unless given: e_permille.
+  lm::AutoCal::Drive straight(const lm::MotorCommand& wheels, bool seen = true, int e_permille = 1) {
     last = cal.tick(400, 150, nullptr, nullptr, 0, seen);
-    if (last.follow) cal.steered(wheels);
+    const int16_t e = static_cast<int16_t>(e_permille != 1                   ? e_permille
+                                           : wheels.left_pwm > wheels.right_pwm ? -300
+                                           : wheels.left_pwm < wheels.right_pwm ? 300
+                                                                                : 0);
+    if (last.follow) cal.steered(wheels, e);
     return last;
   }
   // start(), then both turns: the step they end in (Straight when all went well).
@@ -103,6 +109,50 @@ TEST(AutoCal, MeasuresTheTurnTimes) {
     EXPECT_NEAR(run.robot.spin_slow_ms, c.slow_ms, 2.0 * c.tick_ms) << c.slow_ms << " at " << c.tick_ms << " ms";
     EXPECT_LE(std::fabs(run.sim.heading_to_line_deg()), 90.0) << c.slow_ms;
     EXPECT_EQ(run.cal.step(), Step::Straight) << lm::cal_status_name(run.cal.check().status);
+  }
+}
+
+// With the motors' lag (the twin's robots: 0.04-0.15 s) the slow turn starts
+// while the robot still turns the other way from the fast one. Timed from that
+// first crossing the slow turn measured up to 15 % long, and a phase counted
+// from the command ended the spin with the robot turned away from the line.
+// Each turn is timed from its second crossings and phased from its first.
+TEST(AutoCal, MotorLagNeitherLengthensTheTimingNorMisalignsTheEnd) {
+  struct Case { double slow_ms, fast_ms, lag_ms; };
+  const Case cases[] = {{3000, 1500, 60}, {2430, 1000, 135}, {2430, 1000, 150}, {4000, 2000, 150}, {2000, 900, 100}};
+  for (const auto& c : cases) {
+    CalRun run(c.slow_ms, c.fast_ms);
+    run.sim.lag_ms = c.lag_ms;
+    run.start();
+    ASSERT_GT(run.run_while(Step::Fast), 0) << c.lag_ms;
+    EXPECT_NEAR(run.robot.spin_fast_ms, c.fast_ms, 2.0 * run.cfg.tick_ms) << c.fast_ms << " lag " << c.lag_ms;
+    ASSERT_GT(run.run_while(Step::Slow), 0) << c.lag_ms;
+    EXPECT_NEAR(run.robot.spin_slow_ms, c.slow_ms, 2.0 * run.cfg.tick_ms) << c.slow_ms << " lag " << c.lag_ms;
+    ASSERT_EQ(run.cal.step(), Step::Straight);
+    // It stopped near a crossing in front; the lag carries it on a little.
+    for (int k = 0; k < 20; ++k) run.sim.drive(lm::kCoast, run.cfg.tick_ms);
+    EXPECT_LE(std::fabs(run.sim.heading_to_line_deg()), 60.0) << c.slow_ms << " lag " << c.lag_ms;
+  }
+}
+
+// The line's side, not the steering's sign, marks the cycles: between the
+// sensors the steering is the integral's, and its sign can flip at any
+// heading. Per 14 ticks: 6 with the line right (150/50), 2 between steering
+// left (90/110), 2 between steering right (110/90), 4 with the line left
+// (50/150): left 1500, right 1300, trim 2000 (1300 - 1500) / 2800 = -142.
+TEST(AutoCal, TrimCountsCyclesOfTheLineSideNotOfTheSteering) {
+  for (const int phase : {0, 3, 7, 9, 12}) {
+    CalRun run(3000, 1500);
+    ASSERT_EQ(run.turns(), Step::Straight);
+    for (int k = 0; k < 1000 && run.cal.running(); ++k) {
+      const int t = (k + phase) % 14;
+      if (t < 6) run.straight(lm::MotorCommand{150, 50, false}, true, -300);
+      else if (t < 8) run.straight(lm::MotorCommand{90, 110, false}, true, 0);
+      else if (t < 10) run.straight(lm::MotorCommand{110, 90, false}, true, 0);
+      else run.straight(lm::MotorCommand{50, 150, false}, true, 300);
+    }
+    ASSERT_EQ(run.cal.step(), Step::Done);
+    EXPECT_EQ(run.robot.trim_permille, -142) << phase;
   }
 }
 

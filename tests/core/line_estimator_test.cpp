@@ -232,6 +232,39 @@ TEST(LineEstimator, WeightedFollowsWhereTheLineCameFrom) {
   }
 }
 
+// A line back from outside that went inward is between for kBackMs at most:
+// in a hairpin the line comes back under the outer sensor and leaves it again
+// the way it came (the robot turning too slowly), which reads the same. Then
+// it is lost on that side; from the gap it keeps the long kBetweenMs.
+TEST(LineEstimator, WeightedBetweenAfterALineFromOutsideLastsBackMs) {
+  constexpr int kBackTicks = lm::LineEstimator::kBackMs / kTickMs;  // 15
+  for (const bool right : {false, true}) {
+    lm::LineEstimator est;
+    est.configure(lm::LineMode::Weighted, cal(), kTickMs, 150);
+    est.reset();
+    auto read = [&](uint16_t outer) { return right ? est.update(100, outer) : est.update(outer, 100); };
+    const int16_t side = right ? -1 : 1;
+    read(500);
+    read(900);
+    ASSERT_FALSE(read(100).seen);  // lost outside
+    read(400);                     // back from outside
+    read(900);
+    read(500);                     // past the middle, falling
+    for (int i = 0; i < kBackTicks; ++i) {
+      const lm::LineReading r = read(100);
+      ASSERT_TRUE(r.seen) << right << " " << i;
+      ASSERT_EQ(r.error_permille, side * lm::LineEstimator::kBackPermille) << i;
+    }
+    const lm::LineReading lost = read(100);
+    EXPECT_FALSE(lost.seen) << right;
+    EXPECT_EQ(lost.error_permille, side * lm::LineEstimator::kLostPermille);
+    // From the gap (no loss before): between for the long limit (86 ticks at PWM 150).
+    est.reset();
+    read(500);  // onto the sensor from the gap, not past its middle
+    for (int i = 0; i < 5 * kBackTicks; ++i) ASSERT_TRUE(read(100).seen) << right << " " << i;
+  }
+}
+
 TEST(LineEstimator, ResetForgetsTheSide) {
   lm::LineEstimator est;
   est.configure(lm::LineMode::Weighted, cal(), kTickMs);

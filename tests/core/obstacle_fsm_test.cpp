@@ -191,6 +191,7 @@ TEST(ObstacleFsm, AlignTurnsTowardTheLineAfterTheBrake) {
   };
   lm::Config cfg = lm::tuned_config();
   cfg.avoid_align_deg = 45;
+  cfg.avoid_turn_pwm = 54;  // the ticks below are at this duty
   for (const auto& c : cases) {
     auto fp = make_fsm(State::Avoid, cfg);
     auto& f = *fp;
@@ -232,9 +233,9 @@ TEST(ObstacleFsm, TunedManoeuvrePhaseTicks) {
   const Phase phases[] = {
       {lm::AvoidPhase::Stop, 15, lm::kBrake},
       {lm::AvoidPhase::Reverse, 16, {-100, -100, false}},
-      {lm::AvoidPhase::Turn, 50, {-54, 54, false}},
+      {lm::AvoidPhase::Turn, 35, {-70, 70, false}},  // turn_pwm 70: one turn in 2781 ms (nominal spin_slow_ms)
       {lm::AvoidPhase::Aside, 57, {100, 100, false}},
-      {lm::AvoidPhase::Return, 50, {54, -54, false}},
+      {lm::AvoidPhase::Return, 35, {70, -70, false}},
       {lm::AvoidPhase::Pass, 112, {100, 100, false}},
   };
   for (const auto& p : phases) {

@@ -323,20 +323,20 @@ TEST(Pilot, StuckSensorWhileSearchingIsAFault) {
 }
 
 // A sonar stuck on a near reading (150 mm whatever the robot does): the
-// first AVOID turns away (brake 15, reverse 16, turn 50 ticks) and, the
+// first AVOID turns away (brake 15, reverse 16, turn 35 ticks) and, the
 // obstacle still "ahead", stops with a fault (obstacle_fsm.h, row 13).
 TEST(Pilot, NearReadingAfterTurningAwayIsASonarFault) {
   Rig rig(lm::tuned_config());
   lm::PilotOutputs out{};
-  // DETECT on tick 1; AVOID from tick 2 (its first brake tick) to 82; seen on 83.
-  EXPECT_EQ(rig.ticks_until_stopped(340, 100, {echo_mm(150)}, &out), 1 + 15 + 16 + 50 + 1);
+  // DETECT on tick 1; AVOID from tick 2 (its first brake tick) to 67; seen on 68.
+  EXPECT_EQ(rig.ticks_until_stopped(340, 100, {echo_mm(150)}, &out), 1 + 15 + 16 + 35 + 1);
   EXPECT_EQ(out.stopped, Stop::Fault);
   EXPECT_EQ(out.fault, lm::Fault::SonarNear);
   EXPECT_EQ(out.command, lm::kCoast);
   EXPECT_FALSE(rig.pilot.running());
 }
 
-// With ALIGN on (align_deg 45) the same fault comes 25 ticks later: the held
+// With ALIGN on (align_deg 45) the same fault comes 17 ticks later: the held
 // readings keep the line left of centre, so ALIGN turns its whole 45 degrees
 // (the estimator, not forgotten until ALIGN is done, still knows the side).
 TEST(Pilot, AlignRunsBetweenTheBrakeAndTheReverse) {
@@ -344,13 +344,13 @@ TEST(Pilot, AlignRunsBetweenTheBrakeAndTheReverse) {
   c.avoid_align_deg = 45;
   Rig rig(c);
   lm::PilotOutputs out{};
-  EXPECT_EQ(rig.ticks_until_stopped(340, 100, {echo_mm(150)}, &out), 1 + 15 + 25 + 16 + 50 + 1);
+  EXPECT_EQ(rig.ticks_until_stopped(340, 100, {echo_mm(150)}, &out), 1 + 15 + 17 + 16 + 35 + 1);
   EXPECT_EQ(out.fault, lm::Fault::SonarNear);
 }
 
 // An obstacle that stays: AVOID twice (tuned avoid_tries 2), and the third
 // entry stops the pilot (Stop::Obstacle). The tuned manoeuvre on the nominal
-// robot is 300 ticks (obstacle_fsm_test.cpp, TunedManoeuvrePhaseTicks). With
+// robot is 270 ticks (obstacle_fsm_test.cpp, TunedManoeuvrePhaseTicks). With
 // the watch off: a constant echo is otherwise a sonar fault (test above).
 TEST(Pilot, AvoidGivesUpAfterTries) {
   lm::Config c = lm::tuned_config();
@@ -358,7 +358,7 @@ TEST(Pilot, AvoidGivesUpAfterTries) {
   Rig rig(c);
   lm::PilotOutputs out{};
   // DETECT on tick 1, AVOID on tick 2, then two manoeuvres.
-  EXPECT_EQ(rig.ticks_until_stopped(340, 100, {echo_mm(150)}, &out), 2 + 2 * 300);
+  EXPECT_EQ(rig.ticks_until_stopped(340, 100, {echo_mm(150)}, &out), 2 + 2 * 270);
   EXPECT_EQ(out.stopped, Stop::Obstacle);
   EXPECT_EQ(out.state, State::Avoid);
   EXPECT_EQ(out.command, lm::kCoast);

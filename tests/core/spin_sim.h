@@ -60,14 +60,20 @@ struct SpinSim {
     const double w1 = 360 / slow_ms_, w2 = 360 / fast_ms_;
     return w1 + (w2 - w1) * (pwm - slow_pwm_) / (fast_pwm_ - slow_pwm_);
   }
-  // One tick of a command: a spin turns the robot; anything else leaves it.
+  // One tick of a command: a spin turns the robot; anything else stops it.
+  // With lag_ms > 0 the turn rate follows the command's as a first-order lag
+  // (the motors' time constant), so the heading trails the command.
   void drive(const lm::MotorCommand& c, uint16_t tick_ms) {
-    if (c.brake || c.left_pwm != -c.right_pwm || c.right_pwm == 0) return;
-    const int p = c.right_pwm > 0 ? c.right_pwm : -c.right_pwm;
-    const double d = rate_deg_ms(p) * tick_ms;
-    heading_deg += c.right_pwm > 0 ? d : -d;  // right wheel forward: counter-clockwise
-    turned_deg += d;
+    double target = 0;  // deg/ms, counter-clockwise
+    if (!c.brake && c.left_pwm == -c.right_pwm && c.right_pwm != 0) {
+      const int p = c.right_pwm > 0 ? c.right_pwm : -c.right_pwm;
+      target = c.right_pwm > 0 ? rate_deg_ms(p) : -rate_deg_ms(p);  // right wheel forward: counter-clockwise
+    }
+    rate_ = lag_ms > 0 ? target + (rate_ - target) * std::exp(-tick_ms / lag_ms) : target;
+    heading_deg += rate_ * tick_ms;
+    turned_deg += std::fabs(rate_) * tick_ms;
   }
+  double lag_ms = 0;
   // The heading as an angle to the line's direction, -180..180 (0: aligned).
   double heading_to_line_deg() const {
     double h = std::fmod(heading_deg, 360.0);
@@ -79,6 +85,7 @@ struct SpinSim {
  private:
   double slow_ms_, fast_ms_;
   uint8_t slow_pwm_, fast_pwm_;
+  double rate_ = 0;  // deg/ms now
 };
 
 }  // namespace lm_test

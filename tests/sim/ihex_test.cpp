@@ -144,6 +144,20 @@ TEST(Ihex, CrLfLineEndsAndBlankLinesAreAccepted) {
   EXPECT_EQ(img.chunks[0].bytes, std::vector<uint8_t>{1});
 }
 
+// Found by sim_ihex_fuzz in make test (22 December 2026,
+// tests/fuzz/corpus/sim_ihex_fuzz/regress-empty-record-eof-with-data): an empty
+// data record made an empty chunk (lowest() == end() with chunks present), and
+// an end-of-file record carrying 16 bytes was taken as the end.
+TEST(Ihex, EmptyDataRecordsMakeNoChunkAndAnEofRecordHasNoData) {
+  const lmsim::HexImage img = parse_ihex(rec(0x00, 0x0000, {}) + rec(0x00, 0x0010, {7}) + rec(0x00, 0x0011, {}) + kEof, "t.hex", 32768);
+  ASSERT_EQ(img.chunks.size(), 1u);
+  EXPECT_EQ(img.lowest(), 0x10u);
+  EXPECT_EQ(img.end(), 0x11u);
+  EXPECT_TRUE(parse_ihex(rec(0x00, 0x0000, {}) + kEof, "t.hex", 32768).chunks.empty());
+  EXPECT_EQ(error_of(rec(0x00, 0x0000, {}) + rec(0x01, 0x0000, {0, 0, 2, 3})),
+            "t.hex:2:2: end-of-file record with data (its byte count must be 00)");
+}
+
 TEST(Ihex, MissingFileIsReported) {
   try {
     lmsim::read_ihex("/nonexistent/boot.hex");

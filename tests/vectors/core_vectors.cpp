@@ -352,7 +352,8 @@ void auto_cal(VectorSink sink, Rng& rng) {
       const AutoCal::Drive d = a.tick(l[2], r[2], l, r, 5, k < lose_at);
       if (d.follow) {  // weaving: the steering switches side every few ticks
         const int16_t u = static_cast<int16_t>(bias + ((k / 7) % 2 ? 40 : -40) + rng.range(-3, 3));
-        a.steered(MotorCommand{static_cast<int16_t>(100 + u), static_cast<int16_t>(100 - u), false});
+        a.steered(MotorCommand{static_cast<int16_t>(100 + u), static_cast<int16_t>(100 - u), false},
+                  static_cast<int16_t>(-u * 10));  // steering right: the line is on the right
       }
       h.add(d.follow);
       h.add(d.pwm);

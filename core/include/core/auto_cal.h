@@ -13,24 +13,31 @@
 //            crosses it twice per turn, so the time between two of its
 //            crossings is half a turn. Once both sensors have crossed twice
 //            and the accumulators are full, the turn time is known, and the
-//            spin ends at the next crossing in front of the robot (within a
-//            quarter turn of the start heading): a sensor on the line's edge,
-//            the robot about aligned with the line.
+//            spin ends at the next
+//            crossing in front of the robot (within a quarter turn of the
+//            start heading): a sensor on the line's edge, the robot about
+//            aligned with the line.
 //   2 SLOW   the same spinning left at cal_pwm: a second duty for the
 //            turn-rate line. Slow, it ends nearest the line (the motors'
-//            lag turns it on a little after the crossing).
+//            lag turns it on a little after the crossing). Its first half
+//            fast turn is not timed (the motors still coming round), and its
+//            phase counts from the sensor that ended the fast turn crossing
+//            back over the line, if it does then: the fast turn's momentum
+//            carried the robot past the line before it came round.
 //   3 CHECK  the levels are verified like `cal black`'s (noise, contrast,
 //            polarity) and applied.
 //   4 STRAIGHT  follow the line at avoid_pwm for kStraightMs (4 s). On a
 //            straight the two-sensor controller weaves from edge to edge of
 //            the line (each half-cycle ~0.3 s at PWM 100); after kSettleMs the
-//            wheel duties are summed over whole cycles, from one switch of
-//            the steering to the right (left duty rising above the right) to
-//            the last such switch, where the heading is about the same. The
-//            ratio of the sums is the trim that drives straight
-//            (robot_model.h); a follow that never switches counts all of it.
-//            (A mean of u over the last 2.56 s, not whole cycles, was off by
-//            up to 150 permille on the twin's robots: lmsim faults/robustness.)
+//            wheel duties are summed over whole cycles, from one time the
+//            line comes under the right sensor after the left to the last
+//            such time, where the heading is about the same. The ratio of
+//            the sums is the trim that drives straight (robot_model.h); a
+//            follow that never switches counts all of it. (A mean of u over
+//            the last 2.56 s, not whole cycles, was off by up to 150
+//            permille on the twin's robots; cycles of the steering's sign,
+//            which between the sensors is the integral's, 37 permille rms
+//            and 97 at most on 30 joint robots; of the line's side, 29 and 68.)
 //
 // Each turn ends once both sensors have crossed the line twice and the
 // accumulators have their samples; a turn that sees no line in
@@ -41,7 +48,7 @@
 //   a.start(cfg, &settings.robot, &calibrator, &settings.cal);
 //   // every tick, with the filtered readings:
 //   lm::AutoCal::Drive d = a.tick(left, right, samples, n, line_seen);
-//   // d.follow: run the line controller at d.pwm, then a.steered(u_pwm);
+//   // d.follow: run the line controller at d.pwm, then a.steered(command, line_error);
 //   // else drive d.command
 //   (verified levels and the turn timing are written at the start of
 //   STRAIGHT, which follows with them; the trim when it is Done)
@@ -90,7 +97,7 @@ class AutoCal {
   // samples (the accumulators), and while following whether the line is seen.
   Drive tick(uint16_t left, uint16_t right, const uint16_t* raw_l, const uint16_t* raw_r, uint8_t n, bool line_seen);
   // After a tick that said follow: the wheel duties the controller gave.
-  void steered(const MotorCommand& c);
+  void steered(const MotorCommand& c, int16_t error_permille);
 
   Step step() const { return step_; }
   bool running() const { return step_ >= Step::Slow && step_ <= Step::Straight; }
@@ -102,11 +109,13 @@ class AutoCal {
     uint16_t lo, hi;   // extremes seen
     uint8_t above : 1; // the last reading was above mid-span
     uint8_t armed : 1; // the span was known before this crossing began
-    uint8_t edges : 6; // crossings this turn (counts to 2)
+    uint8_t edges : 2; // timed crossings this turn (counts to 2)
+    uint8_t ended : 1; // its crossing ended the fast turn
     uint16_t first, second;  // ticks of the first two
   };
   void begin_turn(Step s);
-  bool track(Sensor& s, uint16_t v, const uint16_t* raw, uint8_t n, uint8_t index);  // true on a crossing
+  enum : uint8_t { kNoCrossing = 0, kUntimed, kTimed };
+  uint8_t track(Sensor& s, uint16_t v, const uint16_t* raw, uint8_t n, uint8_t index);  // a crossing?
   bool measured() const;
   uint16_t half_turns_ms() const;  // the turn's time from both sensors' crossings
 

@@ -211,7 +211,7 @@ constexpr Config tuned_config() {
       3,                     // near_window               paper: 0
       2,                     // avoid_tries               paper: 0; an obstacle that stays: stop after two
       100,                   // avoid_pwm
-      54,                    // avoid_turn_pwm
+      70,                    // avoid_turn_pwm            paper: 54; cal_pwm, the duty `cal auto` times (not extrapolated)
       100,                   // recover_pwm
       TurnDir::Right,        // recover_turn
       100,                   // search_pwm

@@ -23,9 +23,10 @@
 //   each time it comes back.
 //   At start (reset) the robot is assumed placed on the line (between); a line
 //   not touched by either sensor, nor grey at the edge of one (kNearPermille),
-//   for kBetweenMs (at PWM 255; longer when slower) counts as lost, and one that no
-//   sensor has touched since the start for kStartMs (a robot put down away
-//   from the line does not drive on blind).
+//   for kBetweenMs (at PWM 255; longer when slower) counts as lost, one that
+//   came back from outside and went inward for kBackMs (it may have gone back
+//   out: a hairpin), and one that no sensor has touched since the start for
+//   kStartMs (a robot put down away from the line does not drive on blind).
 //
 //   lm::LineEstimator est;
 //   est.configure(lm::LineMode::Weighted, calibration, 20);   // tick_ms
@@ -62,6 +63,12 @@ class LineEstimator {
   static constexpr uint16_t kBetweenMaxMs = 2000;
   static constexpr uint8_t kBetweenPwm = 255;
   static constexpr uint16_t kStartMs = 300;     // ...or this long after the start before any sensor saw it
+  // ...or this long after a line that came back from outside went inward: a
+  // line leaving a hairpin outward, which the robot turns too slowly for,
+  // looks the same to the sensor (joint robots, PWM 150, n = 200: 26 lost in
+  // the paper track's hairpins with the kBetweenMs limit, 4 with this).
+  static constexpr uint16_t kBackMs = 300;
+  static_assert(kBackMs == kStartMs, "one tick count (start_limit_) serves both: no RAM to spare");
   static constexpr uint16_t kFallPermille = 100;     // a drop this big from the peak: past the middle
   static constexpr int16_t kLostPermille = 1000;     // error when the line is lost outside a sensor
 
@@ -88,7 +95,7 @@ class LineEstimator {
   uint16_t peak_ = 0;          // highest blackness in this contact
   uint8_t between_ = 0;        // both-white samples in a row while tracked
   uint8_t between_limit_ = 0;  // kBetweenMs at base_pwm, in ticks
-  uint8_t start_limit_ = 0;    // kStartMs in ticks
+  uint8_t start_limit_ = 0;    // kStartMs (= kBackMs) in ticks
   bool confirmed_ = false;     // a sensor has seen the line since the start
 };
 
