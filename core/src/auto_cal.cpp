@@ -48,16 +48,20 @@ uint8_t AutoCal::track(Sensor& s, uint16_t v, const uint16_t* raw, uint8_t n, ui
   } else if (!s.above && v > mid + band) {
     s.above = 1;
     if (!s.armed) return kUntimed;  // the crossing that showed the line: its rise is not timed
-    // The slow turn's first half fast turn: the motors are still coming round
-    // from the fast turn the other way, and with their lag (up to 0.15 s) an
-    // interval from a crossing then was up to 15 % long.
-    if (step_ == Step::Slow && ticks_ < ms_to_ticks(robot_->spin_fast_ms / 2, cfg_->tick_ms)) return kUntimed;
+    // The motors still coming round: an interval from a crossing then was up to 15 % long.
+    if (coming_round()) return kUntimed;
     if (s.edges == 0) s.first = ticks_;
     else if (s.edges == 1) s.second = ticks_;
     if (s.edges < 2) ++s.edges;
     return kTimed;
   }
   return kNoCrossing;
+}
+
+// The slow turn's first half fast turn: the motors (lag up to 0.15 s) are
+// still coming round from the fast turn the other way.
+bool AutoCal::coming_round() const {
+  return step_ == Step::Slow && ticks_ < ms_to_ticks(robot_->spin_fast_ms / 2, cfg_->tick_ms);
 }
 
 bool AutoCal::measured() const {
@@ -132,9 +136,7 @@ AutoCal::Drive AutoCal::tick(uint16_t left, uint16_t right, const uint16_t* raw_
   // turn's momentum carries the robot past that (the motors' lag), the slow
   // turn first brings it back: the sensor that ended the fast turn crosses
   // the line again within half a fast turn, and the phase counts from there.
-  if (slow && ((crossed_l && s_[0].ended) || (crossed_r && s_[1].ended)) &&
-      ticks_ < ms_to_ticks(robot_->spin_fast_ms / 2, cfg_->tick_ms))
-    ticks_ = 0;
+  if (coming_round() && ((crossed_l && s_[0].ended) || (crossed_r && s_[1].ended))) ticks_ = 0;
   if (turn_ticks_ == 0 && measured()) {
     const uint16_t ms = half_turns_ms();
     turn_ticks_ = static_cast<uint16_t>(ms / cfg_->tick_ms);

@@ -42,15 +42,15 @@ struct CalRun {
     const int16_t base = cfg.avoid_pwm;
     return straight(lm::MotorCommand{static_cast<int16_t>(base + u), static_cast<int16_t>(base - u), false}, seen);
   }
-  // The line's side follows the steering (right when the left wheel is faster)
-  // unless given: e_permille.
-  lm::AutoCal::Drive straight(const lm::MotorCommand& wheels, bool seen = true, int e_permille = 1) {
+  // The line on the side the steering turns to (right when the left wheel is faster)...
+  lm::AutoCal::Drive straight(const lm::MotorCommand& wheels, bool seen = true) {
+    const int16_t e = wheels.left_pwm > wheels.right_pwm ? -300 : wheels.left_pwm < wheels.right_pwm ? 300 : 0;
+    return straight(wheels, seen, e);
+  }
+  // ...or where e_permille says.
+  lm::AutoCal::Drive straight(const lm::MotorCommand& wheels, bool seen, int16_t e_permille) {
     last = cal.tick(400, 150, nullptr, nullptr, 0, seen);
-    const int16_t e = static_cast<int16_t>(e_permille != 1                   ? e_permille
-                                           : wheels.left_pwm > wheels.right_pwm ? -300
-                                           : wheels.left_pwm < wheels.right_pwm ? 300
-                                                                                : 0);
-    if (last.follow) cal.steered(wheels, e);
+    if (last.follow) cal.steered(wheels, e_permille);
     return last;
   }
   // start(), then both turns: the step they end in (Straight when all went well).

@@ -13,10 +13,9 @@
 //            crosses it twice per turn, so the time between two of its
 //            crossings is half a turn. Once both sensors have crossed twice
 //            and the accumulators are full, the turn time is known, and the
-//            spin ends at the next
-//            crossing in front of the robot (within a quarter turn of the
-//            start heading): a sensor on the line's edge, the robot about
-//            aligned with the line.
+//            spin ends at the next crossing in front of the robot (within a
+//            quarter turn of the start heading): a sensor on the line's edge,
+//            the robot about aligned with the line.
 //   2 SLOW   the same spinning left at cal_pwm: a second duty for the
 //            turn-rate line. Slow, it ends nearest the line (the motors'
 //            lag turns it on a little after the crossing). Its first half
@@ -116,6 +115,7 @@ class AutoCal {
   void begin_turn(Step s);
   enum : uint8_t { kNoCrossing = 0, kUntimed, kTimed };
   uint8_t track(Sensor& s, uint16_t v, const uint16_t* raw, uint8_t n, uint8_t index);  // a crossing?
+  bool coming_round() const;  // SLOW, its first half fast turn
   bool measured() const;
   uint16_t half_turns_ms() const;  // the turn's time from both sensors' crossings
 
